@@ -1,0 +1,10 @@
+# Every bench/*.cpp becomes build/bench/<name>; never registered with ctest.
+find_package(benchmark REQUIRED)
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(b ${_benches})
+  get_filename_component(_name ${b} NAME_WE)
+  add_executable(${_name} ${b})
+  target_link_libraries(${_name} PRIVATE hfdem_dev benchmark::benchmark)
+  target_include_directories(${_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

@@ -1,0 +1,16 @@
+# Every examples/<name>/main.cpp becomes build/examples/<name>.
+find_package(CLI11 QUIET)
+find_package(nlohmann_json QUIET)
+find_package(tomlplusplus QUIET)
+file(GLOB _mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
+foreach(m ${_mains})
+  get_filename_component(_dir ${m} DIRECTORY)
+  get_filename_component(_name ${_dir} NAME)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${_dir}/*.cpp)
+  add_executable(${_name} ${_srcs})
+  target_link_libraries(${_name} PRIVATE hfdem_dev)
+  target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  target_compile_definitions(${_name} PRIVATE
+    HFDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HFDEM_PYTHON="${HFDEM_PYTHON}")
+  set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+endforeach()

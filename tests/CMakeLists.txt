@@ -1,0 +1,29 @@
+# One doctest main, compiled once; one test executable per library folder,
+# built from every tests/<folder>/*.cpp (drop a file in, it is built).
+find_package(doctest REQUIRED)
+include(doctest)
+
+add_library(hfdem_test_main OBJECT main.cpp)
+target_link_libraries(hfdem_test_main PUBLIC hfdem_dev doctest::doctest)
+target_include_directories(hfdem_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_precompile_headers(hfdem_test_main PUBLIC
+  <doctest/doctest.h> <Eigen/Core> <vector> <cmath> <span> <algorithm>)
+
+foreach(folder core contact search integrate flow boundary specimen model io analysis)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(_srcs)
+    add_executable(test_${folder} ${_srcs})
+    target_link_libraries(test_${folder} PRIVATE hfdem_test_main)
+    target_precompile_headers(test_${folder} REUSE_FROM hfdem_test_main)
+    target_compile_definitions(test_${folder} PRIVATE
+      HFDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HFDEM_PYTHON="${HFDEM_PYTHON}")
+    doctest_discover_tests(test_${folder} TEST_PREFIX "${folder}: "
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endforeach()
+
+# Extra registrations (python checks, package consumer) live in their own files.
+file(GLOB _extra CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
+foreach(f ${_extra})
+  include(${f})
+endforeach()
