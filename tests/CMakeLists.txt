@@ -4,6 +4,8 @@ find_package(doctest REQUIRED)
 include(doctest)
 
 add_library(hfdem_test_main OBJECT main.cpp)
+# The doctest implementation must not see the precompiled doctest header first.
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(hfdem_test_main PUBLIC hfdem_dev doctest::doctest)
 target_include_directories(hfdem_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(hfdem_test_main PUBLIC

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+/// \file PFC "linearpbond": the linear contact law (MODEL.md §2) in parallel with a
+/// parallel bond (MODEL.md §3). The contact force is the sum of both parts; a broken bond
+/// leaves the linear frictional contact. Satisfies contact::BondLaw.
+#pragma once
+#include <hfdem/contact/linear.hpp>
+#include <hfdem/contact/parallel_bond.hpp>
+
+namespace hfdem::contact {
+
+template <Dimension D = dim2, Scalar S = double>
+struct linear_parallel_bond {
+  using linear_law = linear<D, S>;
+  using bond_law = parallel_bond<D, S>;
+
+  struct params {
+    typename linear_law::params contact{};  ///< linear part: emod, kratio, fric, ...
+    typename bond_law::params bond{};       ///< bond part: pb_emod, pb_ten, pb_coh, ...
+    void validate() const {
+      contact.validate();
+      bond.validate();
+    }
+  };
+
+  struct state {
+    typename linear_law::state contact{};
+    typename bond_law::state bond{};
+  };
+
+  static contact_stiffness<S> stiffness(const params& p, const state& s, const contact_kinematics<D, S>& k) {
+    const auto a = linear_law::stiffness(p.contact, s.contact, k);
+    const auto b = bond_law::stiffness(p.bond, s.bond, k);
+    return {a.kn + b.kn, a.ks + b.ks, a.krot + b.krot};
+  }
+
+  static contact_force<D, S> compute(const params& p, state& s, const contact_kinematics<D, S>& k) {
+    auto out = linear_law::compute(p.contact, s.contact, k);
+    const auto b = bond_law::compute(p.bond, s.bond, k);
+    out.force += b.force;
+    out.couple = b.couple;
+    out.fn += b.fn;
+    out.fn_bond = b.fn_bond;
+    out.fs = (out.force - out.force.dot(k.normal) * k.normal).norm();
+    out.failure = b.failure;
+    return out;
+  }
+
+  static void install(const params& p, state& s, const contact_kinematics<D, S>& k, rng& g) {
+    bond_law::install(p.bond, s.bond, k, g);
+  }
+  static bond_report<S> report(const params& p, const state& s, const contact_kinematics<D, S>& k) {
+    return bond_law::report(p.bond, s.bond, k);
+  }
+  static void clear_broken(state& s) { bond_law::clear_broken(s.bond); }
+  static bool intact(const state& s) { return s.bond.bonded; }
+  static failure_mode failure(const state& s) { return s.bond.broke; }
+  static bool keep_alive(const state& s) { return s.bond.bonded; }
+};
+
+}  // namespace hfdem::contact

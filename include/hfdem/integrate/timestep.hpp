@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+/// \file Timestep policies (satisfy integrate::TimestepPolicy): the critical-step estimate
+/// with a safety factor (MODEL.md §1.4), a fixed step, and density scaling for quasi-static
+/// runs (MODEL.md §1.5).
+#pragma once
+#include <hfdem/core/error.hpp>
+#include <hfdem/core/particle_store.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+
+namespace hfdem::integrate {
+
+namespace detail {
+/// min over free particles of sqrt(m/K_tr), sqrt(I/K_rot) (MODEL.md §1.4, PFC form).
+template <Dimension D, Scalar S>
+S min_critical_dt(const particle_store<D, S>& ps, std::span<const S> ktr, std::span<const S> krot) {
+  S best = std::numeric_limits<S>::infinity();
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if ((ps.fixity[i] & fix_all) == fix_all) continue;
+    if (ktr[i] > 0) best = std::min(best, std::sqrt(ps.inertial_mass[i] / ktr[i]));
+    if (krot[i] > 0) best = std::min(best, std::sqrt(ps.inertial_moment[i] / krot[i]));
+  }
+  return best;
+}
+}  // namespace detail
+
+/// dt = safety * min_i dt_crit,i, re-estimated every `interval` steps.
+struct critical_timestep {
+  struct params {
+    double safety = 0.8;          ///< safety factor f_s [-], in (0, 1] (MODEL.md §1.4)
+    std::uint64_t interval = 50;  ///< steps between estimates
+    double fallback = 1e-6;       ///< step used while no particle has a contact [s]
+    void validate() const {
+      require_open("safety", safety, 0, 1.0 + 1e-12);
+      if (interval == 0) throw_invalid("interval", 0, "[1, inf)");
+      require_positive("fallback", fallback);
+    }
+  };
+  static constexpr bool needs_stiffness = true;
+  template <Dimension D, Scalar S>
+  static S update(const params& p, particle_store<D, S>& ps, std::span<const S> ktr, std::span<const S> krot) {
+    const S c = detail::min_critical_dt(ps, ktr, krot);
+    return std::isfinite(c) ? S(p.safety) * c : S(p.fallback);
+  }
+};
+
+/// A step chosen by the user.
+struct fixed_timestep {
+  struct params {
+    double dt = 1e-7;             ///< [s]
+    std::uint64_t interval = 1000000;
+    void validate() const { require_positive("dt", dt); }
+  };
+  static constexpr bool needs_stiffness = false;
+  template <Dimension D, Scalar S>
+  static S update(const params& p, particle_store<D, S>&, std::span<const S>, std::span<const S>) {
+    return S(p.dt);
+  }
+};
+
+/// Density scaling (MODEL.md §1.5): every particle's inertial mass and moment are set so that its
+/// critical step equals dt/safety; time then has no physical meaning (quasi-static runs only).
+struct density_scaling {
+  struct params {
+    double dt = 1.0;              ///< the step every particle is scaled to [s]
+    double safety = 0.8;          ///< [-]
+    std::uint64_t interval = 50;
+    void validate() const {
+      require_positive("dt", dt);
+      require_open("safety", safety, 0, 1.0 + 1e-12);
+      if (interval == 0) throw_invalid("interval", 0, "[1, inf)");
+    }
+  };
+  static constexpr bool needs_stiffness = true;
+  template <Dimension D, Scalar S>
+  static S update(const params& p, particle_store<D, S>& ps, std::span<const S> ktr, std::span<const S> krot) {
+    const S scale = S(p.dt / p.safety) * S(p.dt / p.safety);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      // m* = K (dt/f_s)^2, so sqrt(m*/K) * f_s = dt; a contact-free particle keeps its value.
+      if (ktr[i] > 0) ps.inertial_mass[i] = ktr[i] * scale;
+      if (krot[i] > 0) ps.inertial_moment[i] = krot[i] * scale;
+    }
+    return S(p.dt);
+  }
+};
+
+}  // namespace hfdem::integrate

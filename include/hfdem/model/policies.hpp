@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+/// \file The model bundle (STYLE C3, C6): a model is one struct of named policy slots.
+/// default_policies<D, S> fills every slot; derive from it and replace one `using` to swap one
+/// policy. detail::check_model<M>() checks the slots once with one readable message each.
+#pragma once
+#include <hfdem/contact/concepts.hpp>
+#include <hfdem/contact/linear.hpp>
+#include <hfdem/contact/linear_parallel_bond.hpp>
+#include <hfdem/contact/smooth_joint.hpp>
+#include <hfdem/integrate/concepts.hpp>
+#include <hfdem/integrate/damping.hpp>
+#include <hfdem/integrate/leapfrog.hpp>
+#include <hfdem/integrate/timestep.hpp>
+#include <hfdem/search/concepts.hpp>
+#include <hfdem/search/verlet_list.hpp>
+
+namespace hfdem {
+
+template <Dimension D = dim2, Scalar S = double>
+struct default_policies {
+  using dimension = D;
+  using scalar = S;
+  using contact_law = contact::linear_parallel_bond<D, S>;  ///< disc–disc contacts (PFC "linearpbond")
+  using joint_law = contact::smooth_joint<D, S>;            ///< contacts cut by a joint or notch
+  using wall_law = contact::linear<D, S>;                   ///< disc–wall contacts
+  using search = search::verlet_list<D, S>;                 ///< neighbour search
+  using integrator = integrate::leapfrog;                   ///< central difference (PFC)
+  using damping = integrate::local_damping;                 ///< Cundall local damping, alpha 0.7
+  using timestep = integrate::critical_timestep;            ///< 0.8 x critical step
+};
+
+/// The slots every model must have.
+template <class M>
+concept ModelPolicies = requires {
+  typename M::dimension;
+  typename M::scalar;
+  typename M::contact_law;
+  typename M::joint_law;
+  typename M::wall_law;
+  typename M::search;
+  typename M::integrator;
+  typename M::damping;
+  typename M::timestep;
+};
+
+namespace detail {
+/// One static_assert per slot, in order, each naming the slot and what it must provide.
+template <class M>
+constexpr bool check_model() {
+  static_assert(ModelPolicies<M>,
+                "hfdem model: a model needs the slots dimension, scalar, contact_law, joint_law, wall_law, "
+                "search, integrator, damping, timestep (derive from hfdem::default_policies<D, S>)");
+  if constexpr (ModelPolicies<M>) {
+    using D = typename M::dimension;
+    using S = typename M::scalar;
+    static_assert(Dimension<D>, "hfdem model: model::dimension must be hfdem::dim2 or hfdem::dim3");
+    static_assert(Scalar<S>, "hfdem model: model::scalar must be a floating-point type");
+    static_assert(contact::ContactLaw<typename M::contact_law, D, S>,
+                  "hfdem model: model::contact_law must provide an aggregate `params` with validate(), a "
+                  "trivially copyable `state`, `static contact_force<D,S> compute(params const&, state&, "
+                  "contact_kinematics<D,S> const&)` and `static contact_stiffness<S> stiffness(...)`");
+    static_assert(contact::BondLaw<typename M::contact_law, D, S>,
+                  "hfdem model: model::contact_law must also be a BondLaw: `static void install(params const&, "
+                  "state&, contact_kinematics<D,S> const&, rng&)`, `intact(state)`, `failure(state)`");
+    static_assert(contact::JointLaw<typename M::joint_law, D, S>,
+                  "hfdem model: model::joint_law must be a ContactLaw whose params carry `joint_normal`");
+    static_assert(contact::ContactLaw<typename M::wall_law, D, S>,
+                  "hfdem model: model::wall_law must be a ContactLaw (see contact/concepts.hpp)");
+    static_assert(search::NeighborSearch<typename M::search, D, S>,
+                  "hfdem model: model::search must satisfy search::NeighborSearch: T(params), rebuild(view, "
+                  "margin), needs_rebuild(view) -> bool, pairs(), for_each_pair(f), skin()");
+    static_assert(integrate::Damping<typename M::damping, S>,
+                  "hfdem model: model::damping must provide `params` and `static S damp(params const&, S f, S v, S m)`");
+    static_assert(integrate::Integrator<typename M::integrator, typename M::damping, D, S>,
+                  "hfdem model: model::integrator must provide `params` and `template <class Damping> static "
+                  "std::size_t advance(params const&, Damping::params const&, particle_store<D,S>&, S dt)`");
+    static_assert(integrate::TimestepPolicy<typename M::timestep, D, S>,
+                  "hfdem model: model::timestep must provide `params` (with `interval`), `needs_stiffness` and "
+                  "`static S update(params const&, particle_store<D,S>&, span<const S> ktr, span<const S> krot)`");
+  }
+  return true;
+}
+}  // namespace detail
+
+}  // namespace hfdem

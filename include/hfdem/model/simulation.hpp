@@ -1,0 +1,685 @@
+// SPDX-License-Identifier: MIT
+/// \file simulation<M>: owns the particle store, the contact arrays (disc–disc, joint,
+/// disc–wall), the walls and servos and the crack log, and runs the DEM cycle of MODEL.md
+/// §1.1: contact update -> force–displacement -> force sums (+ applied forces) -> damping ->
+/// integration -> servo. The model M is a struct of policy slots (model/policies.hpp), checked
+/// once with readable messages.
+///
+/// Determinism: contact forces are computed in parallel into per-contact arrays, then each
+/// particle sums its own contacts in a fixed order (a CSR adjacency built at every rebuild), so
+/// results are bit-identical on any number of OpenMP threads.
+#pragma once
+#include <hfdem/boundary/servo.hpp>
+#include <hfdem/boundary/wall.hpp>
+#include <hfdem/core/crack_log.hpp>
+#include <hfdem/core/error.hpp>
+#include <hfdem/core/particle_store.hpp>
+#include <hfdem/core/random.hpp>
+#include <hfdem/model/contact_array.hpp>
+#include <hfdem/model/policies.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace hfdem {
+
+template <class M>
+class simulation {
+  static constexpr bool model_ok_ = detail::check_model<M>();
+
+ public:
+  using model = M;
+  using dimension = typename M::dimension;
+  using scalar = typename M::scalar;
+  using D = dimension;
+  using S = scalar;
+  using contact_law = typename M::contact_law;
+  using joint_law = typename M::joint_law;
+  using wall_law = typename M::wall_law;
+  using search_type = typename M::search;
+  using integrator_type = typename M::integrator;
+  using damping_type = typename M::damping;
+  using timestep_type = typename M::timestep;
+  using vec_t = vec<D, S>;
+  using rot_t = rot<D, S>;
+  using kinematics = contact_kinematics<D, S>;
+  using tensor = Eigen::Matrix<S, D::value, D::value>;
+
+  /// Every parameter of a run, grouped by policy (aggregates; designated initialisers welcome).
+  struct settings_type {
+    typename contact_law::params contact{};   ///< disc–disc law
+    typename wall_law::params wall{};         ///< disc–wall law
+    typename damping_type::params damping{};
+    typename integrator_type::params integrator{};
+    typename timestep_type::params timestep{};
+    typename search_type::params search{};
+    S contact_margin = 0;  ///< candidate pairs have surface gap <= margin (+ search skin) [m]
+  };
+
+  settings_type settings{};
+  particle_store<D, S> particles;
+  std::vector<boundary::wall<D, S>> walls;
+  std::vector<boundary::servo<D, S>> servos;
+  std::vector<typename joint_law::params> joint_sets;  ///< one params per joint (normal, strengths)
+  crack_log<D, S> cracks;
+
+  contact_array<contact_law, D, S> contacts;    ///< disc–disc contacts, sorted by pair
+  contact_array<joint_law, D, S> joints;        ///< smooth-joint contacts, sorted by pair
+  std::vector<std::uint32_t> joint_set_of;      ///< joint set of each joint contact
+  contact_array<wall_law, D, S> wall_contacts;  ///< (wall, particle) contacts
+
+  S time = 0;                 ///< mechanical clock [s]
+  S dt = 0;                   ///< current step [s]
+  std::uint64_t step_count = 0;
+  const S* event_clock = nullptr;  ///< if set, crack times are read from it (fluid clock)
+
+  simulation() : search_(typename search_type::params{}) {}
+  explicit simulation(const settings_type& s) : settings(s), search_(s.search) { validate(); validated_ = true; }
+
+  /// Validate every parameter group (throws invalid_parameter naming the bad one).
+  void validate() {
+    settings.contact.validate();
+    // Walls default to the discs' linear stiffness, frictionless (thesis walls, MODEL.md §5).
+    if constexpr (requires { settings.contact.contact; settings.wall.emod; } &&
+                  std::is_same_v<std::remove_cvref_t<decltype(settings.contact.contact)>,
+                                 typename wall_law::params>) {
+      if (settings.wall.emod == 0 && settings.wall.rule != contact::stiffness_rule::direct) {
+        settings.wall = settings.contact.contact;
+        settings.wall.fric = 0;
+      }
+    }
+    if (!walls.empty()) settings.wall.validate();
+    settings.damping.validate();
+    settings.integrator.validate();
+    settings.timestep.validate();
+    settings.search.validate();
+    require_non_negative("contact_margin", settings.contact_margin);
+    for (const auto& j : joint_sets) j.validate();
+    for (const auto& s : servos) s.p.validate();
+  }
+
+  /// Apply new settings (re-creates the search structure).
+  void configure(const settings_type& s) {
+    settings = s;
+    validate();
+    search_ = search_type(settings.search);
+    topology_dirty_ = true;
+    dt = 0;
+  }
+
+  std::size_t add_wall(const boundary::wall<D, S>& w) {
+    walls.push_back(w);
+    topology_dirty_ = true;
+    return walls.size() - 1;
+  }
+
+  /// Force a contact-list rebuild at the next step (after moving particles by hand etc.).
+  void invalidate() { topology_dirty_ = true; dt_dirty_ = true; }
+
+  // ----------------------------------------------------------------------------- stepping
+
+  /// One mechanical cycle (MODEL.md §1.1).
+  void step() {
+    if (!validated_) {
+      validate();
+      search_ = search_type(settings.search);
+      validated_ = true;
+    }
+    update_contacts();
+    if (dt_dirty_ || dt <= 0 || step_count % settings.timestep.interval == 0) update_timestep();
+    compute_forces();
+    record_failures();
+    sum_forces();
+    const std::size_t bad =
+        integrator_type::template advance<damping_type>(settings.integrator, settings.damping, particles, dt);
+    if (bad < particles.size()) fail_non_finite(bad);
+    move_walls();
+    time += dt;
+    ++step_count;
+  }
+
+  void run(std::uint64_t n) {
+    for (std::uint64_t k = 0; k < n; ++k) step();
+  }
+
+  /// Cycle until pred() is true or max_steps were run; returns the steps run.
+  template <class Pred>
+  std::uint64_t run_until(Pred&& pred, std::uint64_t max_steps) {
+    std::uint64_t k = 0;
+    while (k < max_steps && !pred()) {
+      step();
+      ++k;
+    }
+    return k;
+  }
+
+  // ----------------------------------------------------------------------------- topology
+
+  /// Rebuild the candidate pairs and merge them into the contact arrays when the search says
+  /// so (or after a topology change).
+  void update_contacts(bool force = false) {
+    const auto view = particle_view();
+    bool rebuild = force || topology_dirty_ || search_.needs_rebuild(view);
+    if (!rebuild && search_.skin() > 0) {
+      for (std::size_t w = 0; w < walls.size() && !rebuild; ++w)
+        rebuild = w >= wall_ref_.size() || (walls[w].p0 - wall_ref_[w]).norm() > S(0.5) * search_.skin();
+    }
+    if (!rebuild) return;
+    search_.rebuild(view, std::max(settings.contact_margin, extra_margin_));
+    merge_contacts(contacts, search_.pairs(), scratch_contacts_, [&](std::size_t k) {
+      return contact::keep_alive<contact_law>(contacts.state[k]) || contacts.flags[k] != 0;
+    });
+    std::swap(contacts, scratch_contacts_);
+    rebuild_wall_candidates();
+    build_adjacency();
+    wall_ref_.resize(walls.size());
+    for (std::size_t w = 0; w < walls.size(); ++w) wall_ref_[w] = walls[w].p0;
+    topology_dirty_ = false;
+  }
+
+  /// Bond every disc–disc contact whose surface gap is <= max_gap [m] (MODEL.md §3.2); returns
+  /// the number of bonds installed. Strengths are drawn from g.
+  std::size_t install_bonds(rng& g, S max_gap = 0) {
+    require_finite("max_gap", max_gap);
+    extra_margin_ = std::max(S(0), max_gap);
+    update_contacts(true);
+    std::size_t n = 0;
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      if (contacts.flags[c] & contact_replaced) continue;
+      const auto k = pair_kinematics(contacts.pair[c].i, contacts.pair[c].j, S(0));
+      if (k.gap() <= max_gap) {
+        contact_law::install(settings.contact, contacts.state[c], k, g);
+        ++n;
+      }
+    }
+    extra_margin_ = 0;
+    dt_dirty_ = true;
+    return n;
+  }
+
+  std::size_t bond_count() const {
+    std::size_t n = 0;
+    for (std::size_t c = 0; c < contacts.size(); ++c) n += contact_law::intact(contacts.state[c]);
+    return n;
+  }
+
+  /// Add a joint set (normal, stiffness, strengths); returns its index.
+  std::size_t add_joint_set(const typename joint_law::params& p) {
+    p.validate();
+    joint_sets.push_back(p);
+    return joint_sets.size() - 1;
+  }
+
+  /// MODEL.md §4.3: every disc–disc contact with surface gap <= gap_tol whose centre segment
+  /// properly crosses the segment a–b becomes a smooth joint of set `set` (its bond and linear
+  /// part are dropped). Returns the number of joint contacts created. 2D only.
+  std::size_t install_joint(std::size_t set, const vec_t& a, const vec_t& b, S gap_tol = 0) {
+    static_assert(std::is_same_v<D, dim2>, "install_joint: joint segments are 2D");
+    if (set >= joint_sets.size()) throw_invalid("joint set", double(set), "[0, number of joint sets)");
+    extra_margin_ = std::max(S(0), gap_tol);
+    update_contacts(true);
+    extra_margin_ = 0;
+    auto orient = [](const vec_t& p, const vec_t& q, const vec_t& r) {
+      return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+    };
+    std::vector<std::size_t> made;
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      if (contacts.flags[c] & contact_replaced) continue;
+      const auto [i, j] = contacts.pair[c];
+      const vec_t& xa = particles.position[i];
+      const vec_t& xb = particles.position[j];
+      const auto k = pair_kinematics(i, j, S(0));
+      if (k.gap() > gap_tol) continue;
+      const S o1 = orient(a, b, xa), o2 = orient(a, b, xb), o3 = orient(xa, xb, a), o4 = orient(xa, xb, b);
+      if (!((o1 > 0) != (o2 > 0) && o1 != 0 && o2 != 0 && (o3 > 0) != (o4 > 0) && o3 != 0 && o4 != 0)) continue;
+      made.push_back(c);
+    }
+    for (std::size_t c : made) {
+      const auto [i, j] = contacts.pair[c];
+      const auto k = pair_kinematics(i, j, S(0));
+      typename joint_law::state js{};
+      joint_law::install(joint_sets[set], js, k, contacts.force[c]);
+      const std::size_t m = joints.size();
+      joints.resize(m + 1);
+      joints.make_new(contacts.pair[c], m);
+      joints.state[m] = js;
+      joint_set_of.push_back(static_cast<std::uint32_t>(set));
+      contacts.state[c] = typename contact_law::state{};
+      contacts.flags[c] |= contact_replaced;
+      contacts.force[c].setZero();
+    }
+    sort_joints();
+    topology_dirty_ = true;
+    dt_dirty_ = true;
+    return made.size();
+  }
+
+  /// Remove the particles for which keep[i] is false (wellbore carving, floaters); contacts,
+  /// joints and wall contacts of removed particles go with them.
+  void remove_particles(const std::vector<bool>& keep) {
+    if (keep.size() != particles.size()) throw_invalid("keep.size()", double(keep.size()), "[particles.size()]");
+    const auto map = particles.compact(keep);
+    auto remap = [&](auto& arr, bool wall_pairs, std::vector<std::uint32_t>* sets) {
+      std::size_t m = 0;
+      for (std::size_t k = 0; k < arr.size(); ++k) {
+        auto p = arr.pair[k];
+        const std::uint32_t nj = map[p.j];
+        const std::uint32_t ni = wall_pairs ? p.i : map[p.i];
+        if (ni == UINT32_MAX || nj == UINT32_MAX) continue;
+        arr.copy_from(arr, k, m);
+        arr.pair[m] = {ni, nj};
+        if (sets) (*sets)[m] = (*sets)[k];
+        ++m;
+      }
+      arr.resize(m);
+      if (sets) sets->resize(m);
+    };
+    remap(contacts, false, nullptr);
+    remap(joints, false, &joint_set_of);
+    remap(wall_contacts, true, nullptr);
+    topology_dirty_ = true;
+    dt_dirty_ = true;
+  }
+
+  // ----------------------------------------------------------------------------- measurements
+
+  /// sum_c F^c (x) l^c over disc–disc and joint contacts (MODEL.md §6 step 2); divide by the
+  /// area (2D: times thickness) of the region to get the mean stress, compression positive.
+  tensor contact_stress_sum() const {
+    tensor s = tensor::Zero();
+    auto add = [&](const auto& arr) {
+      for (std::size_t c = 0; c < arr.size(); ++c) {
+        const auto [i, j] = arr.pair[c];
+        s += arr.force[c] * (particles.position[j] - particles.position[i]).transpose();
+      }
+    };
+    add(contacts);
+    add(joints);
+    return s;
+  }
+
+  /// Mean |unbalanced force| of free particles over mean |contact force| of loaded contacts.
+  S unbalanced_force_ratio() const {
+    S fu = 0, fc = 0;
+    std::size_t nu = 0, nc = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      if (particles.fixity[i] & (fix_x | fix_y)) continue;
+      fu += (particles.force[i] + particles.applied_force[i]).norm();
+      ++nu;
+    }
+    auto add = [&](const auto& arr) {
+      for (std::size_t c = 0; c < arr.size(); ++c)
+        if (arr.force[c].squaredNorm() > 0) {
+          fc += arr.force[c].norm();
+          ++nc;
+        }
+    };
+    add(contacts);
+    add(joints);
+    add(wall_contacts);
+    if (nc == 0 || nu == 0) return S(0);
+    return (fu / S(nu)) / (fc / S(nc));
+  }
+
+  S kinetic_energy() const {
+    S e = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      e += S(0.5) * particles.mass[i] * particles.velocity[i].squaredNorm();
+      if constexpr (std::is_same_v<D, dim2>) e += S(0.5) * particles.inertia[i] * particles.spin[i] * particles.spin[i];
+      else e += S(0.5) * particles.inertia[i] * particles.spin[i].squaredNorm();
+    }
+    return e;
+  }
+
+  /// Number of active (force-carrying) contacts of particle i, walls included.
+  std::vector<int> coordination() const {
+    std::vector<int> n(particles.size(), 0);
+    auto add = [&](const auto& arr, bool wall_pairs) {
+      for (std::size_t c = 0; c < arr.size(); ++c)
+        if (arr.force[c].squaredNorm() > 0) {
+          if (!wall_pairs) ++n[arr.pair[c].i];
+          ++n[arr.pair[c].j];
+        }
+    };
+    add(contacts, false);
+    add(joints, false);
+    add(wall_contacts, true);
+    return n;
+  }
+
+  /// Contact kinematics of particles i < j for a step of length step_dt (velocities as now).
+  kinematics pair_kinematics(std::uint32_t i, std::uint32_t j, S step_dt) const {
+    const vec_t& xa = particles.position[i];
+    const vec_t& xb = particles.position[j];
+    const S ra = particles.radius[i], rb = particles.radius[j];
+    kinematics k;
+    const vec_t d = xb - xa;
+    const S dist = d.norm();
+    k.normal = dist > 0 ? vec_t(d / dist) : vec_t(vec_t::UnitX());
+    k.overlap = ra + rb - dist;
+    k.point = xa + (ra - S(0.5) * k.overlap) * k.normal;
+    const vec_t va = particles.velocity[i] + cross(particles.spin[i], vec_t(k.point - xa));
+    const vec_t vb = particles.velocity[j] + cross(particles.spin[j], vec_t(k.point - xb));
+    const vec_t vc = vb - va;
+    const S vn = vc.dot(k.normal);
+    k.dnormal = vn * step_dt;
+    k.dshear = (vc - vn * k.normal) * step_dt;
+    k.dcentre = (particles.velocity[j] - particles.velocity[i]) * step_dt;
+    k.dtheta = (particles.spin[j] - particles.spin[i]) * step_dt;
+    k.radius_a = ra;
+    k.radius_b = rb;
+    const S ma = particles.inertial_mass[i], mb = particles.inertial_mass[j];
+    k.mass = ma * mb / (ma + mb);
+    k.dt = step_dt;
+    k.thickness = particles.thickness;
+    k.wall = false;
+    return k;
+  }
+
+  /// Kinematics of wall w against particle p (A = wall, B = particle).
+  kinematics wall_kinematics(std::uint32_t w, std::uint32_t p, S step_dt) const {
+    const auto& wl = walls[w];
+    const vec_t& xb = particles.position[p];
+    const S rb = particles.radius[p];
+    const vec_t c = wl.closest_point(xb);
+    const vec_t d = xb - c;
+    const S dist = d.norm();
+    kinematics k;
+    if (dist > 0) k.normal = d / dist;
+    else if constexpr (std::is_same_v<D, dim2>) k.normal = vec_t(-wl.direction().y(), wl.direction().x());
+    else k.normal = wl.normal;
+    k.overlap = rb - dist;
+    k.point = c - S(0.5) * k.overlap * k.normal;
+    const vec_t vb = particles.velocity[p] + cross(particles.spin[p], vec_t(k.point - xb));
+    const vec_t vc = vb - wl.velocity;
+    const S vn = vc.dot(k.normal);
+    k.dnormal = vn * step_dt;
+    k.dshear = (vc - vn * k.normal) * step_dt;
+    k.dcentre = (particles.velocity[p] - wl.velocity) * step_dt;
+    k.dtheta = particles.spin[p] * step_dt;
+    k.radius_a = 0;
+    k.radius_b = rb;
+    k.mass = particles.inertial_mass[p];
+    k.dt = step_dt;
+    k.thickness = particles.thickness;
+    k.wall = true;
+    return k;
+  }
+
+  search::particle_view<D, S> particle_view() const {
+    return {std::span<const vec_t>(particles.position), std::span<const S>(particles.radius)};
+  }
+  const search_type& search() const { return search_; }
+
+  /// Per-particle translational and rotational stiffness sums of the last estimate.
+  std::span<const S> translational_stiffness() const { return ktr_; }
+  std::span<const S> rotational_stiffness() const { return krot_; }
+
+  /// Re-estimate the step (and, for density scaling, the inertial masses) now.
+  void update_timestep() {
+    update_contacts();
+    const std::size_t n = particles.size();
+    ktr_.assign(n, 0);
+    krot_.assign(n, 0);
+    if constexpr (timestep_type::needs_stiffness) {
+      std::vector<Eigen::Matrix<S, D::value, 1>> kdir(n, Eigen::Matrix<S, D::value, 1>::Zero());
+      auto add = [&](std::size_t p, const contact_stiffness<S>& st, const vec_t& nrm, S lever) {
+        for (int a = 0; a < D::value; ++a) kdir[p][a] += (st.kn - st.ks) * nrm[a] * nrm[a] + st.ks;
+        krot_[p] += st.ks * lever * lever + st.krot;
+      };
+      for (std::size_t c = 0; c < contacts.size(); ++c) {
+        if (contacts.flags[c] & contact_replaced) continue;
+        const auto [i, j] = contacts.pair[c];
+        const auto k = pair_kinematics(i, j, S(0));
+        const auto st = contact_law::stiffness(settings.contact, contacts.state[c], k);
+        add(i, st, k.normal, particles.radius[i]);
+        add(j, st, k.normal, particles.radius[j]);
+      }
+      for (std::size_t c = 0; c < joints.size(); ++c) {
+        const auto [i, j] = joints.pair[c];
+        const auto k = pair_kinematics(i, j, S(0));
+        const auto st = joint_law::stiffness(joint_sets[joint_set_of[c]], joints.state[c], k);
+        add(i, st, k.normal, S(0));
+        add(j, st, k.normal, S(0));
+      }
+      std::vector<S> kw(walls.size(), 0);
+      for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
+        const auto [w, p] = wall_contacts.pair[c];
+        const auto k = wall_kinematics(w, p, S(0));
+        const auto st = wall_law::stiffness(settings.wall, wall_contacts.state[c], k);
+        add(p, st, k.normal, particles.radius[p]);
+        kw[w] = std::max(kw[w], st.kn);
+      }
+      for (std::size_t i = 0; i < n; ++i) ktr_[i] = kdir[i].maxCoeff();
+      for (auto& s : servos)
+        if (s.wall_index < kw.size() && kw[s.wall_index] > 0) s.kn_wall = kw[s.wall_index];
+    }
+    dt = timestep_type::update(settings.timestep, particles, std::span<const S>(ktr_), std::span<const S>(krot_));
+    if (!(dt > 0) || !std::isfinite(dt)) {
+      std::ostringstream os;
+      os << "hfdem: step " << step_count << ": timestep estimate is " << dt << " (not a positive number)";
+      throw simulation_error(os.str());
+    }
+    dt_dirty_ = false;
+  }
+
+ private:
+  void rebuild_wall_candidates() {
+    wall_pairs_.clear();
+    const S cut = std::max(settings.contact_margin, extra_margin_) + search_.skin();
+    for (std::uint32_t w = 0; w < walls.size(); ++w)
+      for (std::uint32_t p = 0; p < particles.size(); ++p) {
+        const S dist = (particles.position[p] - walls[w].closest_point(particles.position[p])).norm();
+        if (dist <= particles.radius[p] + cut) wall_pairs_.push_back({w, p});
+      }
+    merge_contacts(wall_contacts, std::span<const search::pair_ij>(wall_pairs_), scratch_walls_,
+                   [](std::size_t) { return false; });
+    std::swap(wall_contacts, scratch_walls_);
+  }
+
+  /// CSR: for each particle the codes (index << 1 | is_b) of its disc–disc contacts, then of
+  /// its joints (index offset by contacts.size()), in increasing order.
+  void build_adjacency() {
+    const std::size_t n = particles.size();
+    adj_offset_.assign(n + 1, 0);
+    for (const auto& p : contacts.pair) { ++adj_offset_[p.i + 1]; ++adj_offset_[p.j + 1]; }
+    for (const auto& p : joints.pair) { ++adj_offset_[p.i + 1]; ++adj_offset_[p.j + 1]; }
+    for (std::size_t i = 0; i < n; ++i) adj_offset_[i + 1] += adj_offset_[i];
+    adj_.resize(adj_offset_[n]);
+    fill_.assign(adj_offset_.begin(), adj_offset_.end() - 1);
+    const std::uint32_t nc = static_cast<std::uint32_t>(contacts.size());
+    for (std::uint32_t c = 0; c < contacts.size(); ++c) {
+      adj_[fill_[contacts.pair[c].i]++] = c << 1;
+      adj_[fill_[contacts.pair[c].j]++] = (c << 1) | 1u;
+    }
+    for (std::uint32_t c = 0; c < joints.size(); ++c) {
+      adj_[fill_[joints.pair[c].i]++] = (nc + c) << 1;
+      adj_[fill_[joints.pair[c].j]++] = ((nc + c) << 1) | 1u;
+    }
+  }
+
+  void sort_joints() {
+    std::vector<std::size_t> order(joints.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const auto x = joints.pair[a], y = joints.pair[b];
+      return x.i < y.i || (x.i == y.i && x.j < y.j);
+    });
+    contact_array<joint_law, D, S> sorted;
+    sorted.resize(joints.size());
+    std::vector<std::uint32_t> sets(joints.size());
+    for (std::size_t m = 0; m < order.size(); ++m) {
+      sorted.copy_from(joints, order[m], m);
+      sets[m] = joint_set_of[order[m]];
+    }
+    joints = std::move(sorted);
+    joint_set_of = std::move(sets);
+  }
+
+  /// Force–displacement at every contact (MODEL.md §1.1 step 2), in parallel, results per contact.
+  void compute_forces() {
+    any_failure_ = false;
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(contacts.size());
+    bool fail = false;
+#pragma omp parallel for schedule(static) reduction(|| : fail) if (nc > 2048)
+    for (std::ptrdiff_t c = 0; c < nc; ++c) {
+      if (contacts.flags[c] & contact_replaced) continue;
+      const auto [i, j] = contacts.pair[c];
+      const auto k = pair_kinematics(i, j, dt);
+      const auto f = contact_law::compute(settings.contact, contacts.state[c], k);
+      store(contacts, c, k, f, particles.position[i], particles.position[j]);
+      fail = fail || f.failure != failure_mode::none;
+    }
+    const std::ptrdiff_t nj = static_cast<std::ptrdiff_t>(joints.size());
+#pragma omp parallel for schedule(static) reduction(|| : fail) if (nj > 2048)
+    for (std::ptrdiff_t c = 0; c < nj; ++c) {
+      const auto [i, j] = joints.pair[c];
+      const auto k = pair_kinematics(i, j, dt);
+      const auto f = joint_law::compute(joint_sets[joint_set_of[c]], joints.state[c], k);
+      store(joints, c, k, f, particles.position[i], particles.position[j]);
+      fail = fail || f.failure != failure_mode::none;
+    }
+    for (auto& w : walls) {
+      w.force.setZero();
+      w.normal_force = 0;
+      w.contacts = 0;
+    }
+    for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
+      const auto [w, p] = wall_contacts.pair[c];
+      const auto k = wall_kinematics(w, p, dt);
+      const auto f = wall_law::compute(settings.wall, wall_contacts.state[c], k);
+      wall_contacts.force[c] = f.force;
+      wall_contacts.fn[c] = f.fn;
+      wall_contacts.moment_b[c] = f.torque_free ? f.couple : rot_t(moment_of(vec_t(k.point - particles.position[p]), f.force) + f.couple);
+      walls[w].force -= f.force;
+      walls[w].normal_force += f.fn;
+      walls[w].contacts += f.fn > 0;
+    }
+    any_failure_ = fail;
+  }
+
+  template <class Arr>
+  static void store(Arr& arr, std::ptrdiff_t c, const kinematics& k, const contact_force<D, S>& f,
+                    const vec_t& xa, const vec_t& xb) {
+    arr.force[c] = f.force;
+    arr.fn[c] = f.fn;
+    arr.failed[c] = f.failure;
+    if (f.torque_free) {
+      arr.moment_a[c] = -f.couple;
+      arr.moment_b[c] = f.couple;
+    } else {
+      // MODEL.md §0: M_B += (x_c - x_B) x F_B + M_bar; M_A += (x_c - x_A) x (-F_B) - M_bar.
+      arr.moment_b[c] = moment_of(vec_t(k.point - xb), f.force) + f.couple;
+      arr.moment_a[c] = moment_of(vec_t(k.point - xa), vec_t(-f.force)) - f.couple;
+    }
+  }
+
+  /// Serial pass, only in steps where something broke: append crack events in contact order.
+  void record_failures() {
+    if (!any_failure_) return;
+    const S t = event_clock ? *event_clock : time;
+    auto scan = [&](auto& arr, const auto& law_params_of, auto law_tag, bool on_joint) {
+      using Law = typename decltype(law_tag)::type;
+      for (std::size_t c = 0; c < arr.size(); ++c) {
+        if (arr.failed[c] == failure_mode::none) continue;
+        const auto [i, j] = arr.pair[c];
+        const auto k = pair_kinematics(i, j, S(0));
+        crack_event<D, S> e;
+        e.time = t;
+        e.step = step_count;
+        e.position = k.point;
+        e.normal = k.normal;
+        e.particle_a = particles.id[i];
+        e.particle_b = particles.id[j];
+        e.mode = arr.failed[c];
+        e.on_joint = on_joint;
+        if constexpr (contact::ReportsFailure<Law, D, S>) {
+          const auto r = Law::report(law_params_of(c), arr.state[c], k);
+          e.fn = r.fn;
+          e.fs = r.fs;
+          e.moment = r.moment;
+          e.sigma = r.sigma;
+          e.tau = r.tau;
+          e.size = r.size;
+        }
+        if constexpr (requires { Law::clear_broken(arr.state[c]); }) Law::clear_broken(arr.state[c]);
+        e.tensile_side = e.mode == failure_mode::shear && e.sigma < 0;
+        cracks.events.push_back(e);
+      }
+    };
+    scan(contacts, [&](std::size_t) -> const auto& { return settings.contact; },
+         std::type_identity<contact_law>{}, false);
+    scan(joints, [&](std::size_t c) -> const auto& { return joint_sets[joint_set_of[c]]; },
+         std::type_identity<joint_law>{}, true);
+    dt_dirty_ = true;  // a broken bond changes the stiffness
+  }
+
+  /// MODEL.md §1.1 step 3: each particle sums its own contacts (fixed order, no races).
+  void sum_forces() {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+    const std::uint32_t nc = static_cast<std::uint32_t>(contacts.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      vec_t f = vec_t::Zero();
+      rot_t m = rot_zero<D, S>();
+      for (std::uint32_t e = adj_offset_[i]; e < adj_offset_[i + 1]; ++e) {
+        const std::uint32_t code = adj_[e];
+        const std::uint32_t c = code >> 1;
+        const bool is_b = code & 1u;
+        if (c < nc) {
+          if (is_b) { f += contacts.force[c]; m += contacts.moment_b[c]; }
+          else { f -= contacts.force[c]; m += contacts.moment_a[c]; }
+        } else {
+          const std::uint32_t q = c - nc;
+          if (is_b) { f += joints.force[q]; m += joints.moment_b[q]; }
+          else { f -= joints.force[q]; m += joints.moment_a[q]; }
+        }
+      }
+      particles.force[i] = f;
+      particles.moment[i] = m;
+    }
+    for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
+      const auto p = wall_contacts.pair[c].j;
+      particles.force[p] += wall_contacts.force[c];
+      particles.moment[p] += wall_contacts.moment_b[c];
+    }
+  }
+
+  /// MODEL.md §1.1 step 6: servo velocities, then move walls.
+  void move_walls() {
+    for (auto& s : servos)
+      if (s.wall_index < walls.size()) walls[s.wall_index].velocity = s.velocity(walls, particles.thickness, dt);
+    for (auto& w : walls) w.translate(vec_t(w.velocity * dt));
+  }
+
+  [[noreturn]] void fail_non_finite(std::size_t i) const {
+    std::ostringstream os;
+    os.precision(9);
+    os << "hfdem: step " << step_count << ": particle " << i << " (id " << particles.id[i]
+       << ") has a non-finite state after integration: position (" << particles.position[i].transpose()
+       << "), velocity (" << particles.velocity[i].transpose() << "), force ("
+       << (particles.force[i] + particles.applied_force[i]).transpose() << "), dt " << dt;
+    throw simulation_error(os.str());
+  }
+
+  search_type search_;
+  contact_array<contact_law, D, S> scratch_contacts_;
+  contact_array<wall_law, D, S> scratch_walls_;
+  std::vector<search::pair_ij> wall_pairs_;
+  std::vector<vec_t> wall_ref_;
+  std::vector<std::uint32_t> adj_offset_, adj_, fill_;
+  std::vector<S> ktr_, krot_;
+  S extra_margin_ = 0;
+  bool topology_dirty_ = true;
+  bool dt_dirty_ = true;
+  bool any_failure_ = false;
+  bool validated_ = false;
+};
+
+}  // namespace hfdem
