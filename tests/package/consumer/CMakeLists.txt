@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(hfdem_consumer LANGUAGES CXX)
+find_package(hfdem 0.1 REQUIRED)
+add_executable(app main.cpp)
+target_link_libraries(app hfdem::hfdem)

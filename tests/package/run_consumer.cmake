@@ -1,0 +1,20 @@
+# Configure + install hfdem alone, then configure, build and run the consumer.
+file(REMOVE_RECURSE ${WORK})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(LAST_OUTPUT "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} -S ${HFDEM_SRC} -B ${WORK}/hfdem-build -DHFDEM_BUILD_TESTS=OFF
+    -DHFDEM_BUILD_EXAMPLES=OFF -DHFDEM_BUILD_BENCH=OFF)
+run(${CMAKE_COMMAND} --install ${WORK}/hfdem-build --prefix ${WORK}/prefix)
+run(${CMAKE_COMMAND} -S ${CONSUMER} -B ${WORK}/consumer-build -DCMAKE_PREFIX_PATH=${WORK}/prefix
+    -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK}/consumer-build)
+run(${WORK}/consumer-build/app)
+if(NOT LAST_OUTPUT MATCHES "rebound ok")
+  message(FATAL_ERROR "consumer printed: ${LAST_OUTPUT}")
+endif()
+message(STATUS "consumer output: ${LAST_OUTPUT}")
