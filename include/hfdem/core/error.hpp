@@ -33,10 +33,21 @@ inline std::string format_value(double v) {
 
 /// Throws invalid_parameter "parameter 'name' = value is outside the allowed range RANGE".
 [[noreturn]] inline void throw_invalid(std::string_view name, double value, std::string_view range) {
-  throw invalid_parameter("hfdem: parameter '" + std::string(name) + "' = " +
-                          detail::format_value(value) + " is outside the allowed range " +
-                          std::string(range));
+  std::ostringstream os;
+  os.precision(17);
+  os << "hfdem: parameter '" << name << "' = " << value << " is outside the allowed range " << range;
+  throw invalid_parameter(os.str());
 }
+
+namespace detail {
+[[noreturn]] inline void throw_interval(std::string_view name, double v, char open, double lo, double hi,
+                                        char close) {
+  std::ostringstream os;
+  os.precision(17);
+  os << open << lo << ", " << hi << close;
+  throw_invalid(name, v, os.str());
+}
+}  // namespace detail
 
 inline void require_finite(std::string_view name, double v) {
   if (!std::isfinite(v)) throw_invalid(name, v, "(finite values only)");
@@ -51,17 +62,15 @@ inline void require_non_negative(std::string_view name, double v) {
 }
 /// lo <= v <= hi.
 inline void require_closed(std::string_view name, double v, double lo, double hi) {
-  if (!(v >= lo && v <= hi))
-    throw_invalid(name, v, "[" + detail::format_value(lo) + ", " + detail::format_value(hi) + "]");
+  if (!(v >= lo && v <= hi)) detail::throw_interval(name, v, '[', lo, hi, ']');
 }
 /// lo < v < hi.
 inline void require_open(std::string_view name, double v, double lo, double hi) {
-  if (!(v > lo && v < hi))
-    throw_invalid(name, v, "(" + detail::format_value(lo) + ", " + detail::format_value(hi) + ")");
+  if (!(v > lo && v < hi)) detail::throw_interval(name, v, '(', lo, hi, ')');
 }
 /// v >= lo and finite.
 inline void require_at_least(std::string_view name, double v, double lo) {
-  if (!(v >= lo) || !std::isfinite(v)) throw_invalid(name, v, "[" + detail::format_value(lo) + ", inf)");
+  if (!(v >= lo) || !std::isfinite(v)) detail::throw_interval(name, v, '[', lo, INFINITY, ')');
 }
 
 }  // namespace hfdem
