@@ -59,9 +59,6 @@ constexpr bool check_model() {
                   "hfdem model: model::contact_law must provide an aggregate `params` with validate(), a "
                   "trivially copyable `state`, `static contact_force<D,S> compute(params const&, state&, "
                   "contact_kinematics<D,S> const&)` and `static contact_stiffness<S> stiffness(...)`");
-    static_assert(contact::BondLaw<typename M::contact_law, D, S>,
-                  "hfdem model: model::contact_law must also be a BondLaw: `static void install(params const&, "
-                  "state&, contact_kinematics<D,S> const&, rng&)`, `intact(state)`, `failure(state)`");
     static_assert(contact::JointLaw<typename M::joint_law, D, S>,
                   "hfdem model: model::joint_law must be a ContactLaw whose params carry `joint_normal`");
     static_assert(contact::ContactLaw<typename M::wall_law, D, S>,

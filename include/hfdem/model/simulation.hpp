@@ -79,8 +79,12 @@ class simulation {
   std::uint64_t step_count = 0;
   const S* event_clock = nullptr;  ///< if set, crack times are read from it (fluid clock)
 
-  simulation() : search_(typename search_type::params{}) {}
-  explicit simulation(const settings_type& s) : settings(s), search_(s.search) { validate(); validated_ = true; }
+  simulation() : search_(typename search_type::params{}) { (void)model_ok_; }
+  explicit simulation(const settings_type& s) : settings(s), search_(s.search) {
+    (void)model_ok_;
+    validate();
+    validated_ = true;
+  }
 
   /// Validate every parameter group (throws invalid_parameter naming the bad one).
   void validate() {
@@ -186,6 +190,9 @@ class simulation {
   /// Bond every disc–disc contact whose surface gap is <= max_gap [m] (MODEL.md §3.2); returns
   /// the number of bonds installed. Strengths are drawn from g.
   std::size_t install_bonds(rng& g, S max_gap = 0) {
+    static_assert(contact::BondLaw<contact_law, D, S>,
+                  "install_bonds: model::contact_law is not a BondLaw (it needs static install(params const&, "
+                  "state&, contact_kinematics const&, rng&), intact(state), failure(state))");
     require_finite("max_gap", max_gap);
     extra_margin_ = std::max(S(0), max_gap);
     update_contacts(true);
@@ -205,7 +212,8 @@ class simulation {
 
   std::size_t bond_count() const {
     std::size_t n = 0;
-    for (std::size_t c = 0; c < contacts.size(); ++c) n += contact_law::intact(contacts.state[c]);
+    if constexpr (contact::BondLaw<contact_law, D, S>)
+      for (std::size_t c = 0; c < contacts.size(); ++c) n += contact_law::intact(contacts.state[c]);
     return n;
   }
 
