@@ -4,19 +4,24 @@ find_package(doctest REQUIRED)
 include(doctest)
 
 add_library(hfdem_test_main OBJECT main.cpp)
-# The doctest implementation must not see the precompiled doctest header first.
-set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(hfdem_test_main PUBLIC hfdem_dev doctest::doctest)
 target_include_directories(hfdem_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_precompile_headers(hfdem_test_main PUBLIC
+
+# One precompiled header, built once by a tiny target and reused by every test executable
+# (STYLE C7.3). The doctest main above must not see it (it defines the implementation).
+add_library(hfdem_test_pch OBJECT pch.cpp)
+target_link_libraries(hfdem_test_pch PRIVATE hfdem_dev doctest::doctest)
+target_precompile_headers(hfdem_test_pch PRIVATE
   <doctest/doctest.h> <Eigen/Core> <vector> <cmath> <span> <algorithm>)
+target_compile_definitions(hfdem_test_pch PRIVATE
+  HFDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HFDEM_PYTHON="${HFDEM_PYTHON}")
 
 foreach(folder core contact search integrate flow boundary specimen model io analysis)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(_srcs)
     add_executable(test_${folder} ${_srcs})
     target_link_libraries(test_${folder} PRIVATE hfdem_test_main)
-    target_precompile_headers(test_${folder} REUSE_FROM hfdem_test_main)
+    target_precompile_headers(test_${folder} REUSE_FROM hfdem_test_pch)
     target_compile_definitions(test_${folder} PRIVATE
       HFDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HFDEM_PYTHON="${HFDEM_PYTHON}")
     doctest_discover_tests(test_${folder} TEST_PREFIX "${folder}: "

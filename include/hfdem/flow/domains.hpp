@@ -1,0 +1,540 @@
+// SPDX-License-Identifier: MIT
+/// \file domain_network: the pore domains and pipes of a 2D disc packing, built from plain
+/// arrays (disc centres, radii, contact edges) and independent of the particle engine.
+///
+/// Construction (MODEL.md §8.1), done once; the topology is then frozen ("pipes persist"):
+///  * half-edge traversal of the planar contact graph: at a vertex v reached by u->v the walk
+///    continues along v->w, w the neighbour of v immediately clockwise from u; every half-edge
+///    lies in one face, the face is on the left of each of its half-edges;
+///  * per connected component, the face with the most negative signed area is its outer face,
+///    every other face is an interior face = one pore domain;
+///  * a component whose outer face lies inside an interior face of another component is an
+///    island: its outer face belongs to that domain and its footprint is subtracted; a disc with
+///    no edge inside an interior face is a floater and its area is subtracted;
+///  * dangling edges (both sides in the same face) and edges with the same domain on both sides
+///    carry no pipe; an edge between two domains is an internal pipe; an edge between a domain
+///    and a true outer face is a boundary pipe to the reservoir chosen by a classifier callback
+///    (or no pipe when the classifier says closed_boundary);
+///  * the wellbore domain is the smallest interior face containing a given point (optional).
+///
+/// Volumes (MODEL.md §8.2), recomputed by update_volumes() from current positions in
+/// O(total cycle length) without allocation:
+///   V_d = t [ sum over the domain's faces of (signed polygon area - sum_k alpha_k R_k^2 / 2)
+///             - sum_floaters pi R^2 ],   clamped to V_d >= V_min,
+/// alpha_k = angle of the face at its k-th vertex occurrence (2 pi at a dangling end). For an
+/// island's outer face this sum is minus the island footprint, so one formula serves both.
+#pragma once
+#include <hfdem/core/error.hpp>
+#include <hfdem/core/scalar.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hfdem::flow {
+
+/// "No such index" (no wellbore, a face outside every domain, ...).
+inline constexpr std::size_t no_index = std::numeric_limits<std::size_t>::max();
+/// Classifier result: the outer-face edge is sealed, it carries no pipe.
+inline constexpr int closed_boundary = -1;
+
+/// One contact edge of the graph: the two disc indices (any order, i != j).
+struct edge {
+  std::size_t i = 0;
+  std::size_t j = 0;
+};
+
+/// What a boundary classifier sees for an edge on an outer face.
+template <Scalar S = double>
+struct boundary_edge {
+  std::size_t edge = 0;      ///< index into the constructor's edge list
+  std::size_t i = 0, j = 0;  ///< its discs
+  vec<dim2, S> midpoint;     ///< midpoint of the centre segment [m]
+  vec<dim2, S> box_lo;       ///< bounding box of all disc centres that have edges [m]
+  vec<dim2, S> box_hi;
+};
+
+/// Default classifier: every outer-face pipe drains into reservoir 0 (thesis R3).
+struct single_reservoir {
+  template <class E> int operator()(const E&) const { return 0; }
+};
+
+/// Classifier sealing the whole outer boundary (impermeable specimen).
+struct sealed_boundary {
+  template <class E> int operator()(const E&) const { return closed_boundary; }
+};
+
+/// Classifier by side of the bounding box nearest to the edge midpoint (SPEC R2 linear flow:
+/// left reservoir, right reservoir, top and bottom closed). Each field is a reservoir id or
+/// closed_boundary.
+struct by_side {
+  int left = 0;
+  int right = 1;
+  int bottom = closed_boundary;
+  int top = closed_boundary;
+  template <class E> int operator()(const E& e) const {
+    const auto dl = e.midpoint.x() - e.box_lo.x(), dr = e.box_hi.x() - e.midpoint.x();
+    const auto db = e.midpoint.y() - e.box_lo.y(), dt = e.box_hi.y() - e.midpoint.y();
+    const auto m = std::min(std::min(dl, dr), std::min(db, dt));
+    if (m == dl) return left;
+    if (m == dr) return right;
+    if (m == db) return bottom;
+    return top;
+  }
+};
+
+/// Construction options of a domain_network.
+template <Scalar S = double>
+struct network_params {
+  S thickness = 1;                 ///< out-of-plane depth t [m] (MODEL.md §0), > 0
+  S min_volume_fraction = 0.01;    ///< V_min as a fraction of the initial mean domain volume [-], in [0, 1]
+  std::optional<vec<dim2, S>> wellbore_point{};  ///< a point inside the hole [m]; none = no wellbore
+  void validate() const {
+    require_positive("thickness", double(thickness));
+    require_closed("min_volume_fraction", double(min_volume_fraction), 0.0, 1.0);
+    if (wellbore_point) {
+      require_finite("wellbore_point.x", double(wellbore_point->x()));
+      require_finite("wellbore_point.y", double(wellbore_point->y()));
+    }
+  }
+};
+
+/// What a face of the contact graph is.
+enum class face_kind : std::uint8_t {
+  interior,      ///< a pore domain
+  island_outer,  ///< outer face of an island component, part of the domain containing it
+  outer          ///< outer face of a specimen component (the boundary)
+};
+
+/// One pipe: an edge between domain a and domain b, or between domain a and reservoir b.
+struct network_pipe {
+  std::size_t edge = 0;       ///< index into the constructor's edge list
+  std::size_t i = 0, j = 0;   ///< the two discs of the edge
+  std::size_t a = 0;          ///< first domain (positive flow = out of a)
+  std::size_t b = 0;          ///< second domain, or reservoir id when to_reservoir
+  bool to_reservoir = false;  ///< b is a boundary reservoir
+};
+
+namespace detail {
+
+template <Scalar S>
+inline S cross2(const vec<dim2, S>& a, const vec<dim2, S>& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Angle of the face at v between the forward side v->w and the backward side v->u, measured
+/// counter-clockwise from (w - v) to (u - v), in (0, 2 pi]; 2 pi when u == w (dangling end).
+template <Scalar S>
+inline S face_angle(const vec<dim2, S>& u, const vec<dim2, S>& v, const vec<dim2, S>& w) {
+  const vec<dim2, S> a = u - v, b = w - v;
+  S alpha = std::atan2(cross2(b, a), b.dot(a));
+  if (alpha <= S(0)) alpha += S(2 * pi);
+  return alpha;
+}
+
+/// Crossing-number point-in-polygon test of a closed vertex cycle; back-and-forth (dangling)
+/// segments cross twice and cancel.
+template <Scalar S>
+inline bool cycle_contains(std::span<const std::size_t> cyc, std::span<const vec<dim2, S>> x,
+                           const vec<dim2, S>& p) {
+  bool in = false;
+  const std::size_t n = cyc.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& a = x[cyc[k]];
+    const auto& b = x[cyc[(k + 1) % n]];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const S xc = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (p.x() < xc) in = !in;
+    }
+  }
+  return in;
+}
+
+}  // namespace detail
+
+template <Scalar S = double>
+class domain_network {
+ public:
+  using scalar = S;
+  using vec2 = vec<dim2, S>;
+  using params = network_params<S>;
+
+  /// \brief Builds faces, domains, pipes and initial volumes.
+  /// \param positions disc centres [m]; \param radii disc radii [m] (> 0);
+  /// \param edges contact edges (i != j, no duplicates, planar straight-line drawing);
+  /// \param classify callable `int(const boundary_edge<S>&)`: reservoir id >= 0, or
+  /// closed_boundary. Called once per outer-face edge, at construction only.
+  template <class Classifier = single_reservoir>
+  domain_network(std::span<const vec2> positions, std::span<const S> radii, std::span<const edge> edges,
+                 const params& p = params{}, Classifier classify = Classifier{})
+      : params_(p), num_discs_(positions.size()), edges_(edges.begin(), edges.end()) {
+    p.validate();
+    check_input(positions, radii);
+    build_faces(positions);
+    classify_faces(positions);
+    place_floaters(positions);
+    build_pipes(positions, classify);
+    find_wellbore(positions);
+    volume_.assign(num_domains_, S(0));
+    min_volume_ = 0;
+    update_volumes(positions, radii);
+    if (num_domains_ > 0) {
+      const S mean = std::accumulate(raw_volume_.begin(), raw_volume_.end(), S(0)) / S(num_domains_);
+      min_volume_ = std::max(S(0), params_.min_volume_fraction * mean);
+      for (std::size_t d = 0; d < num_domains_; ++d) volume_[d] = std::max(raw_volume_[d], min_volume_);
+    }
+  }
+
+  // ---- sizes --------------------------------------------------------------------------
+  std::size_t num_discs() const { return num_discs_; }
+  std::size_t num_edges() const { return edges_.size(); }
+  std::size_t num_faces() const { return face_offset_.size() - 1; }
+  std::size_t num_domains() const { return num_domains_; }
+  std::size_t num_pipes() const { return pipes_.size(); }
+  std::size_t num_reservoirs() const { return num_reservoirs_; }
+  S thickness() const { return params_.thickness; }
+  const params& parameters() const { return params_; }
+
+  // ---- topology -----------------------------------------------------------------------
+  std::span<const edge> edges() const { return edges_; }
+  /// Vertex cycle of face f (disc indices, the face on the left of each step k -> k+1).
+  std::span<const std::size_t> face_cycle(std::size_t f) const {
+    return {face_vertex_.data() + face_offset_[f], face_offset_[f + 1] - face_offset_[f]};
+  }
+  face_kind kind(std::size_t f) const { return face_kind_[f]; }
+  /// Domain owning face f (interior or island outer face), no_index for an outer face.
+  std::size_t face_domain(std::size_t f) const { return face_domain_[f]; }
+  /// The faces on the two sides of edge e: (face left of i->j, face left of j->i).
+  std::pair<std::size_t, std::size_t> edge_faces(std::size_t e) const {
+    return {he_face_[2 * e], he_face_[2 * e + 1]};
+  }
+  /// The interior face that defines domain d.
+  std::size_t domain_face(std::size_t d) const { return domain_faces_[domain_face_offset_[d]]; }
+  /// Vertex cycle of domain d's own polygon.
+  std::span<const std::size_t> domain_cycle(std::size_t d) const { return face_cycle(domain_face(d)); }
+  /// All faces of domain d: its interior face first, then the outer faces of its islands.
+  std::span<const std::size_t> domain_faces(std::size_t d) const {
+    return {domain_faces_.data() + domain_face_offset_[d], domain_face_offset_[d + 1] - domain_face_offset_[d]};
+  }
+  /// Discs without edges lying inside domain d.
+  std::span<const std::size_t> domain_floaters(std::size_t d) const {
+    return {floater_.data() + floater_offset_[d], floater_offset_[d + 1] - floater_offset_[d]};
+  }
+  std::span<const network_pipe> pipes() const { return pipes_; }
+  /// Pipes touching domain d.
+  std::span<const std::size_t> domain_pipes(std::size_t d) const {
+    return {domain_pipe_.data() + domain_pipe_offset_[d], domain_pipe_offset_[d + 1] - domain_pipe_offset_[d]};
+  }
+  /// +1 where domain d is the pipe's side a, -1 where it is side b (same order as domain_pipes).
+  std::span<const std::int8_t> domain_pipe_signs(std::size_t d) const {
+    return {domain_pipe_sign_.data() + domain_pipe_offset_[d], domain_pipe_offset_[d + 1] - domain_pipe_offset_[d]};
+  }
+  /// The wellbore domain, or no_index when no wellbore point was given (or it lies in no domain).
+  std::size_t wellbore() const { return wellbore_; }
+
+  // ---- geometry -----------------------------------------------------------------------
+  /// Clamped domain volumes V_d [m^3] (MODEL.md §8.2), as of the last update_volumes().
+  std::span<const S> volumes() const { return volume_; }
+  S volume(std::size_t d) const { return volume_[d]; }
+  /// Unclamped volumes (may be below V_min or negative under large overlaps) [m^3].
+  std::span<const S> raw_volumes() const { return raw_volume_; }
+  S min_volume() const { return min_volume_; }
+
+  /// Signed polygon area of face f [m^2] (positive for interior faces).
+  S signed_area(std::size_t f, std::span<const vec2> x) const {
+    const auto c = face_cycle(f);
+    S a = 0;
+    const vec2 o = x[c[0]];
+    for (std::size_t k = 0; k + 1 < c.size(); ++k) a += detail::cross2<S>(x[c[k]] - o, x[c[k + 1]] - o);
+    return a / S(2);
+  }
+  /// Pore area of face f [m^2]: signed polygon area minus the disc sectors inside the face.
+  S face_pore_area(std::size_t f, std::span<const vec2> x, std::span<const S> r) const {
+    const auto c = face_cycle(f);
+    const std::size_t n = c.size();
+    const vec2 o = x[c[0]];
+    S poly = 0, sectors = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t u = c[k == 0 ? n - 1 : k - 1], v = c[k], w = c[k + 1 == n ? 0 : k + 1];
+      poly += detail::cross2<S>(x[v] - o, x[w] - o);
+      sectors += detail::face_angle<S>(x[u], x[v], x[w]) * r[v] * r[v];     // MODEL.md §8.2
+    }
+    return (poly - sectors) / S(2);
+  }
+  /// Area centroid of domain d's polygon [m] (e.g. to select fixed-pressure domains, MODEL.md §8.5).
+  vec2 centroid(std::size_t d, std::span<const vec2> x) const {
+    const auto c = domain_cycle(d);
+    const vec2 o = x[c[0]];
+    S a = 0;
+    vec2 m = vec2::Zero();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const vec2 p = x[c[k]] - o, q = x[c[(k + 1) % c.size()]] - o;
+      const S w = detail::cross2<S>(p, q);
+      a += w;
+      m += w * (p + q);
+    }
+    if (a == S(0)) return o;
+    return o + m / (S(3) * a);
+  }
+  /// Is point p inside face f's polygon (crossing-number test)?
+  bool face_contains(std::size_t f, std::span<const vec2> x, const vec2& p) const {
+    return detail::cycle_contains<S>(face_cycle(f), x, p);
+  }
+
+  /// \brief Recomputes every domain volume from current centres and radii (MODEL.md §8.2):
+  /// O(total cycle length), no allocation. Topology is unchanged whatever the discs do.
+  void update_volumes(std::span<const vec2> x, std::span<const S> r) {
+    check_sizes(x.size(), r.size());
+    const S t = params_.thickness;
+    raw_volume_.resize(num_domains_);
+    for (std::size_t d = 0; d < num_domains_; ++d) {
+      S area = 0;
+      for (std::size_t f : domain_faces(d)) area += face_pore_area(f, x, r);
+      for (std::size_t q : domain_floaters(d)) area -= S(pi) * r[q] * r[q];
+      raw_volume_[d] = t * area;
+      volume_[d] = std::max(raw_volume_[d], min_volume_);                     // clamp, MODEL.md §8.2
+    }
+  }
+
+ private:
+  void check_sizes(std::size_t nx, std::size_t nr) const {
+    if (nx != num_discs_ || nr != num_discs_)
+      throw invalid_parameter("hfdem: parameter 'positions/radii' sizes (" + std::to_string(nx) + ", " +
+                              std::to_string(nr) + ") do not match the network's " +
+                              std::to_string(num_discs_) + " discs");
+  }
+
+  void check_input(std::span<const vec2> x, std::span<const S> r) {
+    check_sizes(x.size(), r.size());
+    for (std::size_t k = 0; k < r.size(); ++k) require_positive("radii", double(r[k]));
+    std::vector<std::pair<std::size_t, std::size_t>> keys;
+    keys.reserve(edges_.size());
+    for (const edge& e : edges_) {
+      if (e.i >= num_discs_ || e.j >= num_discs_ || e.i == e.j)
+        throw invalid_parameter("hfdem: parameter 'edges' holds (" + std::to_string(e.i) + ", " +
+                                std::to_string(e.j) + "): indices must differ and be below " +
+                                std::to_string(num_discs_));
+      keys.emplace_back(std::min(e.i, e.j), std::max(e.i, e.j));
+    }
+    std::sort(keys.begin(), keys.end());
+    if (std::adjacent_find(keys.begin(), keys.end()) != keys.end())
+      throw invalid_parameter("hfdem: parameter 'edges' holds a duplicate pair");
+  }
+
+  std::size_t origin(std::size_t h) const { return (h & 1) ? edges_[h >> 1].j : edges_[h >> 1].i; }
+  std::size_t target(std::size_t h) const { return (h & 1) ? edges_[h >> 1].i : edges_[h >> 1].j; }
+
+  // Half-edge traversal (MODEL.md §8.1 step 2).
+  void build_faces(std::span<const vec2> x) {
+    const std::size_t nh = 2 * edges_.size();
+    std::vector<std::size_t> off(num_discs_ + 1, 0), out(nh), pos(nh);
+    for (const edge& e : edges_) { ++off[e.i + 1]; ++off[e.j + 1]; }
+    std::partial_sum(off.begin(), off.end(), off.begin());
+    {
+      std::vector<std::size_t> fill(off.begin(), off.end() - 1);
+      for (std::size_t h = 0; h < nh; ++h) out[fill[origin(h)]++] = h;
+    }
+    std::vector<S> ang(nh);
+    for (std::size_t h = 0; h < nh; ++h) {
+      const vec2 d = x[target(h)] - x[origin(h)];
+      ang[h] = std::atan2(d.y(), d.x());
+    }
+    for (std::size_t v = 0; v < num_discs_; ++v) {
+      std::sort(out.begin() + off[v], out.begin() + off[v + 1],
+                [&](std::size_t a, std::size_t b) { return ang[a] < ang[b]; });
+      for (std::size_t k = off[v]; k < off[v + 1]; ++k) pos[out[k]] = k - off[v];
+    }
+    auto next = [&](std::size_t h) {
+      const std::size_t t = h ^ 1, v = origin(t), deg = off[v + 1] - off[v];
+      return out[off[v] + (pos[t] + deg - 1) % deg];   // clockwise neighbour of u around v
+    };
+    degree_.resize(num_discs_);
+    for (std::size_t v = 0; v < num_discs_; ++v) degree_[v] = off[v + 1] - off[v];
+
+    he_face_.assign(nh, no_index);
+    face_offset_.assign(1, 0);
+    face_vertex_.clear();
+    face_vertex_.reserve(nh);
+    for (std::size_t h0 = 0; h0 < nh; ++h0) {
+      if (he_face_[h0] != no_index) continue;
+      const std::size_t f = face_offset_.size() - 1;
+      std::size_t h = h0;
+      do {
+        he_face_[h] = f;
+        face_vertex_.push_back(origin(h));
+        h = next(h);
+      } while (h != h0);
+      face_offset_.push_back(face_vertex_.size());
+    }
+  }
+
+  // Outer face per component, islands, domain numbering (MODEL.md §8.1 step 3).
+  void classify_faces(std::span<const vec2> x) {
+    const std::size_t nf = num_faces();
+    // components by union-find over the edges
+    std::vector<std::size_t> parent(num_discs_);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    auto find = [&](std::size_t a) {
+      while (parent[a] != a) a = parent[a] = parent[parent[a]];
+      return a;
+    };
+    for (const edge& e : edges_) parent[find(e.i)] = find(e.j);
+    area_.resize(nf);
+    box_lo_.resize(nf);
+    box_hi_.resize(nf);
+    std::vector<std::size_t>& comp = face_component_;
+    comp.resize(nf);
+    std::vector<std::size_t> outer_of(num_discs_, no_index);
+    for (std::size_t f = 0; f < nf; ++f) {
+      area_[f] = signed_area(f, x);
+      vec2 lo = x[face_cycle(f)[0]], hi = lo;
+      for (std::size_t v : face_cycle(f)) { lo = lo.cwiseMin(x[v]); hi = hi.cwiseMax(x[v]); }
+      box_lo_[f] = lo;
+      box_hi_[f] = hi;
+      comp[f] = find(face_cycle(f)[0]);
+      std::size_t& o = outer_of[comp[f]];
+      if (o == no_index || area_[f] < area_[o]) o = f;
+    }
+    face_kind_.assign(nf, face_kind::interior);
+    for (std::size_t f = 0; f < nf; ++f)
+      if (outer_of[comp[f]] == f) face_kind_[f] = face_kind::outer;
+    face_domain_.assign(nf, no_index);
+    num_domains_ = 0;
+    for (std::size_t f = 0; f < nf; ++f)
+      if (face_kind_[f] == face_kind::interior) face_domain_[f] = num_domains_++;
+    // islands: an outer face inside an interior face of another component
+    std::vector<std::size_t> island_container(nf, no_index);
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (face_kind_[f] != face_kind::outer) continue;
+      const std::size_t g = smallest_containing_face(x, x[face_cycle(f)[0]], comp[f]);
+      if (g != no_index) {
+        face_kind_[f] = face_kind::island_outer;
+        island_container[f] = g;
+        face_domain_[f] = face_domain_[g];
+      }
+    }
+    domain_face_offset_.assign(num_domains_ + 1, 0);
+    for (std::size_t f = 0; f < nf; ++f)
+      if (face_domain_[f] != no_index) ++domain_face_offset_[face_domain_[f] + 1];
+    std::partial_sum(domain_face_offset_.begin(), domain_face_offset_.end(), domain_face_offset_.begin());
+    domain_faces_.resize(domain_face_offset_.back());
+    std::vector<std::size_t> fill(domain_face_offset_.begin(), domain_face_offset_.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f)   // interior faces first: they come before their islands
+      if (face_kind_[f] == face_kind::interior) domain_faces_[fill[face_domain_[f]]++] = f;
+    for (std::size_t f = 0; f < nf; ++f)
+      if (face_kind_[f] == face_kind::island_outer) domain_faces_[fill[face_domain_[f]]++] = f;
+  }
+
+  /// Smallest interior face (not of component `skip`) whose polygon contains p.
+  std::size_t smallest_containing_face(std::span<const vec2> x, const vec2& p, std::size_t skip) const {
+    const std::vector<std::size_t>& comp = face_component_;
+    std::size_t best = no_index;
+    for (std::size_t g = 0; g < num_faces(); ++g) {
+      if (face_kind_[g] != face_kind::interior || comp[g] == skip) continue;
+      if (p.x() < box_lo_[g].x() || p.y() < box_lo_[g].y() || p.x() > box_hi_[g].x() || p.y() > box_hi_[g].y())
+        continue;
+      if (best != no_index && area_[g] >= area_[best]) continue;
+      if (face_contains(g, x, p)) best = g;
+    }
+    return best;
+  }
+
+  // Floaters (MODEL.md §8.1 step 4).
+  void place_floaters(std::span<const vec2> x) {
+    std::vector<std::size_t> dom_of;
+    std::vector<std::size_t> who;
+    for (std::size_t v = 0; v < num_discs_; ++v) {
+      if (degree_[v] != 0) continue;
+      const std::size_t g = smallest_containing_face(x, x[v], no_index);
+      if (g == no_index) continue;
+      who.push_back(v);
+      dom_of.push_back(face_domain_[g]);
+    }
+    floater_offset_.assign(num_domains_ + 1, 0);
+    for (std::size_t d : dom_of) ++floater_offset_[d + 1];
+    std::partial_sum(floater_offset_.begin(), floater_offset_.end(), floater_offset_.begin());
+    floater_.resize(who.size());
+    std::vector<std::size_t> fill(floater_offset_.begin(), floater_offset_.end() - 1);
+    for (std::size_t k = 0; k < who.size(); ++k) floater_[fill[dom_of[k]]++] = who[k];
+  }
+
+  // Pipes (MODEL.md §8.1 step 5, §8.5).
+  template <class Classifier>
+  void build_pipes(std::span<const vec2> x, Classifier& classify) {
+    vec2 lo = vec2::Constant(std::numeric_limits<S>::max()), hi = -lo;
+    for (std::size_t v = 0; v < num_discs_; ++v)
+      if (degree_[v] > 0) { lo = lo.cwiseMin(x[v]); hi = hi.cwiseMax(x[v]); }
+    pipes_.clear();
+    num_reservoirs_ = 0;
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      std::size_t d1 = face_domain_[he_face_[2 * e]], d2 = face_domain_[he_face_[2 * e + 1]];
+      if (d1 == d2) continue;   // dangling edge, bridge inside one domain, or outside everything
+      const edge& ed = edges_[e];
+      if (d1 == no_index) std::swap(d1, d2);
+      if (d2 == no_index) {
+        const boundary_edge<S> be{e, ed.i, ed.j, S(0.5) * (x[ed.i] + x[ed.j]), lo, hi};
+        const int res = classify(be);
+        if (res < 0) continue;  // closed boundary
+        pipes_.push_back(network_pipe{e, ed.i, ed.j, d1, std::size_t(res), true});
+        num_reservoirs_ = std::max(num_reservoirs_, std::size_t(res) + 1);
+      } else {
+        pipes_.push_back(network_pipe{e, ed.i, ed.j, std::min(d1, d2), std::max(d1, d2), false});
+      }
+    }
+    domain_pipe_offset_.assign(num_domains_ + 1, 0);
+    for (const network_pipe& p : pipes_) {
+      ++domain_pipe_offset_[p.a + 1];
+      if (!p.to_reservoir) ++domain_pipe_offset_[p.b + 1];
+    }
+    std::partial_sum(domain_pipe_offset_.begin(), domain_pipe_offset_.end(), domain_pipe_offset_.begin());
+    domain_pipe_.resize(domain_pipe_offset_.back());
+    domain_pipe_sign_.resize(domain_pipe_offset_.back());
+    std::vector<std::size_t> fill(domain_pipe_offset_.begin(), domain_pipe_offset_.end() - 1);
+    for (std::size_t k = 0; k < pipes_.size(); ++k) {
+      const network_pipe& p = pipes_[k];
+      domain_pipe_[fill[p.a]] = k;
+      domain_pipe_sign_[fill[p.a]++] = 1;
+      if (!p.to_reservoir) {
+        domain_pipe_[fill[p.b]] = k;
+        domain_pipe_sign_[fill[p.b]++] = -1;
+      }
+    }
+  }
+
+  void find_wellbore(std::span<const vec2> x) {
+    wellbore_ = no_index;
+    if (!params_.wellbore_point) return;
+    const std::size_t g = smallest_containing_face(x, *params_.wellbore_point, no_index);
+    if (g != no_index) wellbore_ = face_domain_[g];
+  }
+
+  params params_;
+  std::size_t num_discs_ = 0;
+  std::vector<edge> edges_;
+  std::vector<std::size_t> degree_;
+  std::vector<std::size_t> he_face_;                     // face of half-edge 2e (i->j), 2e+1 (j->i)
+  std::vector<std::size_t> face_offset_, face_vertex_;   // CSR vertex cycles of all faces
+  std::vector<face_kind> face_kind_;
+  std::vector<std::size_t> face_component_;             // root disc of each face's component
+  std::vector<std::size_t> face_domain_;
+  std::vector<S> area_;                                  // initial signed areas (construction only)
+  std::vector<vec2> box_lo_, box_hi_;                    // initial face bounding boxes
+  std::size_t num_domains_ = 0;
+  std::vector<std::size_t> domain_face_offset_, domain_faces_;
+  std::vector<std::size_t> floater_offset_, floater_;
+  std::vector<network_pipe> pipes_;
+  std::size_t num_reservoirs_ = 0;
+  std::vector<std::size_t> domain_pipe_offset_, domain_pipe_;
+  std::vector<std::int8_t> domain_pipe_sign_;
+  std::size_t wellbore_ = no_index;
+  std::vector<S> volume_, raw_volume_;
+  S min_volume_ = 0;
+};
+
+}  // namespace hfdem::flow

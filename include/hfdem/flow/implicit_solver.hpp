@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: MIT
+/// \file implicit_solver, a PoreFlowSolver: backward Euler on the pipe network (unconditionally
+/// stable), the implicit counterpart of MODEL.md §8.4 eq. (4-5):
+///
+///   V_d / K_f (P_d^{n+1} - P_d^n) / dt = sum_j C_dj (P_j^{n+1} - P_d^{n+1}) + Q_src,d - dV_d / dt
+///
+/// Boundary reservoirs enter the diagonal and the right-hand side; fixed-pressure domains are
+/// Dirichlet rows eliminated symmetrically (row = identity, their coupling moved to the
+/// right-hand side), so the matrix stays symmetric positive definite (storage V/(K_f dt) > 0 on
+/// every free diagonal). Only its lower triangle is stored; the sparsity pattern (all pipes,
+/// whatever is fixed) is built and analysed once per network (Eigen::SimplicialLDLT,
+/// analyzePattern once, factorize every step).
+///
+/// Pressure floor (fluid_params::pressure_floor): applied after the solve by clipping P < 0 to
+/// 0. This is not a complementarity solution: it breaks exact mass balance, and the volume it
+/// creates, sum V (0 - P) / K_f, is booked in mass_ledger::floor_added. Pipe flows and the
+/// ledger use the unclipped solution, so the ledger balances to solver precision.
+/// The only header of the library that includes <Eigen/Sparse>.
+#pragma once
+#include <hfdem/core/error.hpp>
+#include <hfdem/core/scalar.hpp>
+#include <hfdem/flow/domains.hpp>
+#include <hfdem/flow/network.hpp>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace hfdem::flow {
+
+template <Scalar S = double>
+class implicit_solver {
+ public:
+  using scalar = S;
+  using matrix = Eigen::SparseMatrix<S, Eigen::ColMajor, int>;
+
+  implicit_solver() = default;
+
+  /// Backward Euler has no stability limit: +inf [s]. Accuracy sets the step.
+  S stable_dt(const domain_network<S>&, const flow_state<S>&) const {
+    return std::numeric_limits<S>::infinity();
+  }
+
+  /// Forget the analysed pattern (call when the network object is replaced in place).
+  void reset() { net_ = nullptr; }
+
+  /// \brief Advances the pressures by dt [s] with one backward-Euler solve.
+  /// dV_d = net.volume(d) - st.last_volume[d] is consumed by this call.
+  void step(const domain_network<S>& net, flow_state<S>& st, S dt) {
+    st.check(net);
+    require_positive("dt", double(dt));
+    if (net_ != &net || nd_ != net.num_domains() || np_ != net.num_pipes()) analyze(net);
+    const std::size_t nd = nd_;
+    const auto V = net.volumes();
+    const auto pipes = net.pipes();
+    const S kf = st.fluid.bulk_modulus;
+    S* val = A_.valuePtr();
+    std::fill(val, val + A_.nonZeros(), S(0));
+    for (std::size_t d = 0; d < nd; ++d) {
+      if (st.fixed[d]) {                                         // Dirichlet row
+        val[diag_[d]] = S(1);
+        rhs_[Eigen::Index(d)] = st.pressure[d];
+      } else {
+        const S c = V[d] / (kf * dt);
+        val[diag_[d]] = c;
+        rhs_[Eigen::Index(d)] = c * st.pressure[d] + st.source[d] - (V[d] - st.last_volume[d]) / dt;
+      }
+    }
+    for (std::size_t k = 0; k < pipes.size(); ++k) {
+      const network_pipe& p = pipes[k];
+      const S c = st.conductance[k];
+      const bool fa = st.fixed[p.a] != 0;
+      if (p.to_reservoir) {
+        if (!fa) {
+          val[diag_[p.a]] += c;
+          rhs_[Eigen::Index(p.a)] += c * st.reservoir_pressure[p.b];
+        }
+        continue;
+      }
+      const bool fb = st.fixed[p.b] != 0;
+      if (!fa && !fb) {
+        val[diag_[p.a]] += c;
+        val[diag_[p.b]] += c;
+        val[off_[k]] -= c;
+      } else if (!fa) {
+        val[diag_[p.a]] += c;
+        rhs_[Eigen::Index(p.a)] += c * st.pressure[p.b];
+      } else if (!fb) {
+        val[diag_[p.b]] += c;
+        rhs_[Eigen::Index(p.b)] += c * st.pressure[p.a];
+      }
+    }
+    ldlt_.factorize(A_);
+    if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow matrix factorisation failed");
+    x_ = ldlt_.solve(rhs_);
+    if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow solve failed");
+
+    q_.resize(np_);
+    qv_.assign(np_, S(0));
+    detail::account_pipe_flows<S>(net, st, std::span<const S>(x_.data(), nd), dt, q_, qv_);
+    auto& L = st.ledger;
+    for (std::size_t d = 0; d < nd; ++d) {
+      if (st.fixed[d]) continue;
+      const S p_old = st.pressure[d];
+      S p_new = x_[Eigen::Index(d)];
+      L.injected += st.source[d] * dt;
+      L.volume_change += V[d] - st.last_volume[d];
+      if (st.fluid.pressure_floor && p_new < S(0)) {
+        L.floor_added += -p_new * V[d] / kf;
+        p_new = S(0);
+      }
+      L.compressed += V[d] * (p_new - p_old) / kf;
+      st.pressure[d] = p_new;
+    }
+    for (std::size_t d = 0; d < nd; ++d) st.last_volume[d] = V[d];
+    detail::finish_rates<S>(net, st, qv_, dt);
+    st.time += dt;
+  }
+
+ private:
+  // Pattern: every diagonal, and (max(a,b), min(a,b)) for every internal pipe.
+  void analyze(const domain_network<S>& net) {
+    nd_ = net.num_domains();
+    np_ = net.num_pipes();
+    const auto pipes = net.pipes();
+    std::vector<Eigen::Triplet<S, int>> t;
+    t.reserve(nd_ + np_);
+    for (std::size_t d = 0; d < nd_; ++d) t.emplace_back(int(d), int(d), S(1));
+    for (const network_pipe& p : pipes)
+      if (!p.to_reservoir) t.emplace_back(int(std::max(p.a, p.b)), int(std::min(p.a, p.b)), S(-1));
+    A_.resize(Eigen::Index(nd_), Eigen::Index(nd_));
+    A_.setFromTriplets(t.begin(), t.end());
+    A_.makeCompressed();
+    auto find = [&](std::size_t row, std::size_t col) {
+      const int* inner = A_.innerIndexPtr();
+      const int* b = inner + A_.outerIndexPtr()[col];
+      const int* e = inner + A_.outerIndexPtr()[col + 1];
+      return std::size_t(std::lower_bound(b, e, int(row)) - inner);
+    };
+    diag_.resize(nd_);
+    for (std::size_t d = 0; d < nd_; ++d) diag_[d] = find(d, d);
+    off_.assign(np_, 0);
+    for (std::size_t k = 0; k < np_; ++k)
+      if (!pipes[k].to_reservoir) off_[k] = find(std::max(pipes[k].a, pipes[k].b), std::min(pipes[k].a, pipes[k].b));
+    ldlt_.analyzePattern(A_);
+    rhs_.resize(Eigen::Index(nd_));
+    x_.resize(Eigen::Index(nd_));
+    net_ = &net;
+  }
+
+  const domain_network<S>* net_ = nullptr;
+  std::size_t nd_ = 0, np_ = 0;
+  matrix A_;
+  Eigen::SimplicialLDLT<matrix, Eigen::Lower> ldlt_;
+  std::vector<std::size_t> diag_, off_;
+  Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_;
+  std::vector<S> q_, qv_;
+};
+
+}  // namespace hfdem::flow

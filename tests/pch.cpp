@@ -1,0 +1,1 @@
+// Source of the target that builds the tests' precompiled header.
