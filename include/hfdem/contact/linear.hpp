@@ -76,7 +76,10 @@ struct linear {
     bool slip = false;
   };
 
+  /// Stiffness of a loaded (overlapping) contact; a candidate pair with a gap contributes nothing,
+  /// so the timestep does not depend on the neighbour list's skin.
   static contact_stiffness<S> stiffness(const params& p, const state&, const contact_kinematics<D, S>& k) {
+    if (k.overlap <= 0) return {};
     const S kn = detail::linear_kn<D, S>(p.rule, p.emod, p.kn, k);
     const S ks = p.rule == stiffness_rule::direct ? p.ks : kn / p.kratio;
     // Dashpots shorten the stable step: divide by (sqrt(1+b^2)-b)^2 (MODEL.md §1.3).

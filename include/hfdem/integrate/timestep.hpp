@@ -79,10 +79,19 @@ struct density_scaling {
   template <Dimension D, Scalar S>
   static S update(const params& p, particle_store<D, S>& ps, std::span<const S> ktr, std::span<const S> krot) {
     const S scale = S(p.dt / p.safety) * S(p.dt / p.safety);
+    // A contact-free particle gets the largest stiffness of the others, so it is stable when it
+    // meets one (and never lighter than its true mass).
+    S kt_max = 0, kr_max = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      // m* = K (dt/f_s)^2, so sqrt(m*/K) * f_s = dt; a contact-free particle keeps its value.
-      if (ktr[i] > 0) ps.inertial_mass[i] = ktr[i] * scale;
-      if (krot[i] > 0) ps.inertial_moment[i] = krot[i] * scale;
+      kt_max = std::max(kt_max, ktr[i]);
+      kr_max = std::max(kr_max, krot[i]);
+    }
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      // m* = K (dt/f_s)^2, so sqrt(m*/K) * f_s = dt (MODEL.md §1.5).
+      const S kt = ktr[i] > 0 ? ktr[i] : kt_max;
+      const S kr = krot[i] > 0 ? krot[i] : kr_max;
+      if (kt > 0) ps.inertial_mass[i] = std::max(kt * scale, ps.mass[i]);
+      if (kr > 0) ps.inertial_moment[i] = std::max(kr * scale, ps.inertia[i]);
     }
     return S(p.dt);
   }

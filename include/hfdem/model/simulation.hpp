@@ -77,6 +77,7 @@ class simulation {
   S time = 0;                 ///< mechanical clock [s]
   S dt = 0;                   ///< current step [s]
   std::uint64_t step_count = 0;
+  std::uint64_t rebuild_count = 0;  ///< contact-list rebuilds so far (contact indices change at each)
   const S* event_clock = nullptr;  ///< if set, crack times are read from it (fluid clock)
 
   simulation() : search_(typename search_type::params{}) { (void)model_ok_; }
@@ -121,6 +122,26 @@ class simulation {
     walls.push_back(w);
     topology_dirty_ = true;
     return walls.size() - 1;
+  }
+
+  /// Keep the disc–disc contact of particles i < j alive whatever the gap (a flow pipe sits on
+  /// it); returns false when the pair has no contact now.
+  bool pin_contact(std::uint32_t i, std::uint32_t j) {
+    const std::size_t c = contacts.find({i, j});
+    if (c == contacts.size()) return false;
+    contacts.flags[c] |= contact_pinned;
+    return true;
+  }
+
+  /// True when the next step re-estimates the timestep regardless of the interval.
+  bool timestep_pending() const { return dt_dirty_; }
+
+  /// Called by io::load_checkpoint after the state was restored: the next step rebuilds the
+  /// contact list and re-estimates the timestep only if the saved run would have.
+  void restored(bool timestep_pending) {
+    dt_dirty_ = timestep_pending;
+    topology_dirty_ = true;
+    validated_ = true;
   }
 
   /// Force a contact-list rebuild at the next step (after moving particles by hand etc.).
@@ -185,6 +206,7 @@ class simulation {
     wall_ref_.resize(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w) wall_ref_[w] = walls[w].p0;
     topology_dirty_ = false;
+    ++rebuild_count;
   }
 
   /// Bond every disc–disc contact whose surface gap is <= max_gap [m] (MODEL.md §3.2); returns
