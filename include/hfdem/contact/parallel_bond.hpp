@@ -47,6 +47,7 @@ struct parallel_bond {
     S fn = 0;           ///< bond normal force, compression + [N]
     S ten = 0;          ///< this bond's tensile strength [Pa]
     S coh = 0;          ///< this bond's cohesion [Pa]
+    S tan_fa = 0;       ///< tan of the friction angle, cached at installation [-]
     bool bonded = false;
     failure_mode broke = failure_mode::none;
   };
@@ -74,6 +75,7 @@ struct parallel_bond {
     s.bonded = true;
     s.ten = p.pb_ten_sd > 0 ? std::max(S(0), p.pb_ten + p.pb_ten_sd * S(standard_normal(g))) : p.pb_ten;
     s.coh = p.pb_coh_sd > 0 ? std::max(S(0), p.pb_coh + p.pb_coh_sd * S(standard_normal(g))) : p.pb_coh;
+    s.tan_fa = std::tan(p.pb_fa * S(hfdem::pi) / S(180));
   }
   static bool intact(const state& s) { return s.bonded; }
   static failure_mode failure(const state& s) { return s.broke; }
@@ -114,7 +116,7 @@ struct parallel_bond {
     const S sigma_t = -sigma + p.pb_mcf * bend_mag * geo.radius / geo.inertia;
     S tau = s.fs.norm() / geo.area;
     if constexpr (!std::is_same_v<D, dim2>) tau += p.pb_mcf * twist_mag * geo.radius / geo.polar;
-    const S tan_fa = std::tan(p.pb_fa * S(hfdem::pi) / S(180));
+    const S tan_fa = s.tan_fa;
     // Coulomb shear strength with the tension used in it capped at the tensile strength (§3.5).
     const S tau_c = -sigma > s.ten ? s.coh - s.ten * tan_fa : s.coh + sigma * tan_fa;
     if (sigma_t >= s.ten) s.broke = failure_mode::tension;
