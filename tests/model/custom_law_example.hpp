@@ -32,12 +32,12 @@ struct contact_bond {
 
   static hfdem::contact_stiffness<S> stiffness(const params& p, const state& s,
                                                const hfdem::contact_kinematics<D, S>& k) {
-    return lin::stiffness(p.contact, s.contact, k);
+    return s.bonded ? lin::springs(p.contact, k) : lin::stiffness(p.contact, s.contact, k);
   }
   static hfdem::contact_force<D, S> compute(const params& p, state& s, const hfdem::contact_kinematics<D, S>& k) {
     s.broke = hfdem::failure_mode::none;
     if (!s.bonded) return lin::compute(p.contact, s.contact, k);
-    const auto st = lin::stiffness(p.contact, s.contact, k);
+    const auto st = lin::springs(p.contact, k);  // loaded or not: the bond holds the gap
     s.fn -= st.kn * k.dnormal;  // incremental normal spring, may go tensile while bonded
     hfdem::rotate_into_plane<D, S>(s.contact.fs, k.normal);
     s.contact.fs -= st.ks * k.dshear;

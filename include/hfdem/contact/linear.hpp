@@ -76,6 +76,12 @@ struct linear {
     bool slip = false;
   };
 
+  /// The springs' stiffness for these radii, loaded or not: {kn, ks} [N/m] (MODEL.md §2.2).
+  static contact_stiffness<S> springs(const params& p, const contact_kinematics<D, S>& k) {
+    const S kn = detail::linear_kn<D, S>(p.rule, p.emod, p.kn, k);
+    return {kn, p.rule == stiffness_rule::direct ? p.ks : kn / p.kratio, S(0)};
+  }
+
   /// Stiffness of a loaded (overlapping) contact; a candidate pair with a gap contributes nothing,
   /// so the timestep does not depend on the neighbour list's skin.
   static contact_stiffness<S> stiffness(const params& p, const state&, const contact_kinematics<D, S>& k) {
