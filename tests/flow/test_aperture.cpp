@@ -77,7 +77,7 @@ TEST_CASE("bad parameters throw invalid_parameter naming the parameter") {
   check_throws_naming([] { constant_aperture::params{.aperture = -2.0}.validate(); }, "aperture");
 }
 
-TEST_CASE("update_conductances maps edge inputs to pipes; pipe length rules") {
+TEST_CASE("update_conductances maps edge inputs to pipes, pipe length rules") {
   const double R = 1e-3;
   flow_fixture::packing p;
   p.x = {v2(0, 0), v2(2 * R, 0), v2(R, std::sqrt(3.0) * R), v2(3 * R, std::sqrt(3.0) * R)};

@@ -210,7 +210,7 @@ TEST_CASE("wellbore domain = the face containing the hole centre") {
   CHECK(none.wellbore() == no_index);
 }
 
-TEST_CASE("volume update follows the discs; topology and pipes persist; clamp at V_min") {
+TEST_CASE("volume update follows the discs, topology and pipes persist, clamp at V_min") {
   const double R = 1.0;
   flow_fixture::packing p;
   p.x = {v2(0, 0), v2(2 * R, 0), v2(R, std::sqrt(3.0) * R), v2(3 * R, std::sqrt(3.0) * R)};

@@ -5,7 +5,7 @@
 
 #include "io_test_util.hpp"
 
-TEST_CASE("pictures: a missing Python is reported, not fatal; a present one makes the PNG") {
+TEST_CASE("pictures: a missing Python is reported, not fatal, a present one makes the PNG") {
   hfdem_test::scratch_dir d("pic");
   const std::string out = d / "p.png";
   const std::string data = std::string(HFDEM_SOURCE_DIR) + "/tests/python/data/pressure.csv";

@@ -69,7 +69,7 @@ TEST_CASE("progress: simulated-time totals and a restart counted from the first 
   CHECK(hfdem::io::format_duration(std::nan("")) == "--:--");
 }
 
-TEST_CASE("progress: terminal mode redraws one line; quiet prints nothing") {
+TEST_CASE("progress: terminal mode redraws one line, quiet prints nothing") {
   double now = 0.0;
   std::FILE* f = std::tmpfile();
   progress_reporter t({.total = 10, .redraw_s = 1.0, .stream = f, .terminal = true, .clock = [&] { return now; }});

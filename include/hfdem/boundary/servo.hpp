@@ -55,9 +55,16 @@ struct servo {
     const S area = loaded_length(walls) * thickness;
     stress = area > 0 ? w.normal_force / area : S(0);
     if (!active) return vec<D, S>::Zero();
+    const S error = p.target_stress - stress;
+    if (!(kn_wall > 0) || !(dt > 0)) {
+      // Stiffness not known yet (the wall has not touched the specimen): approach (or retreat)
+      // at the capped speed; any gain would exceed the cap with no contact anyway.
+      const S v = error > 0 ? p.max_velocity : (error < 0 ? -p.max_velocity : S(0));
+      return v * inward;
+    }
     const S nc = std::max(1, w.contacts);
-    const S gain = kn_wall > 0 && dt > 0 ? p.alpha * area / (kn_wall * nc * dt) : S(0);
-    const S v = std::clamp(gain * (p.target_stress - stress), -p.max_velocity, p.max_velocity);
+    const S gain = p.alpha * area / (kn_wall * nc * dt);
+    const S v = std::clamp(gain * error, -p.max_velocity, p.max_velocity);
     return v * inward;
   }
 };

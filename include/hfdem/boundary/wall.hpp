@@ -62,6 +62,10 @@ wall<dim2, S> segment(const vec<dim2, S>& a, const vec<dim2, S>& b, std::string 
 /// A 3D wall plane through p with unit normal n.
 template <Scalar S = double>
 wall<dim3, S> plane(const vec<dim3, S>& p, const vec<dim3, S>& n, std::string name = {}) {
+  for (int k = 0; k < 3; ++k) {
+    require_finite("wall point", p[k]);
+    require_finite("wall normal", n[k]);
+  }
   if (!(n.norm() > 0)) throw_invalid("wall normal (norm)", n.norm(), "(0, inf)");
   wall<dim3, S> w;
   w.p0 = p;

@@ -51,6 +51,8 @@ struct smooth_joint {
     S fn = 0;           ///< current normal force, compression + [N]
     S slip_total = 0;   ///< accumulated irreversible slip [m]
     signed char side = 1;      ///< +1 when B is the surface-2 particle (n_j points from A's side to B's)
+    S fn_failure = 0;   ///< normal force when the bond broke, compression + [N] (crack log)
+    S fs_failure = 0;   ///< trial shear force magnitude when the bond broke [N] (crack log)
     bool bonded = false;
     bool slip = false;         ///< Coulomb limit reached in the last step
     failure_mode broke = failure_mode::none;
@@ -72,9 +74,14 @@ struct smooth_joint {
     s.fn = s.fn0;
     s.bonded = p.sj_bonded;
   }
+  /// The bonded joint's forces when it broke (crack log, MODEL.md §9); the current forces when
+  /// it has not broken.
   static bond_report<S> report(const params& p, const state& s, const contact_kinematics<D, S>& k) {
     const S a = area(p, k);
-    return {s.fn, s.fs.norm(), S(0), s.fn / a, s.fs.norm() / a, a / k.thickness};
+    const bool broken = s.broke != failure_mode::none || (!s.bonded && p.sj_bonded);
+    const S fn = broken ? s.fn_failure : s.fn;
+    const S fs = broken ? s.fs_failure : s.fs.norm();
+    return {fn, fs, S(0), fn / a, fs / a, a / k.thickness};
   }
   static bool intact(const state& s) { return s.bonded; }
   static failure_mode failure(const state& s) { return s.broke; }
@@ -109,6 +116,10 @@ struct smooth_joint {
       } else if (trial.norm() >= (p.sj_coh + fn / a * tan_fa) * a) {
         s.bonded = false;
         s.broke = failure_mode::shear;
+      }
+      if (s.broke != failure_mode::none) {  // keep the forces at failure for the crack log
+        s.fn_failure = fn;
+        s.fs_failure = trial.norm();
       }
       out.failure = s.broke;
     }

@@ -3,7 +3,9 @@
 /// params struct uses at construction: the message names the parameter, its value and the
 /// allowed range.
 #pragma once
+#include <charconv>
 #include <cmath>
+#include <system_error>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -23,7 +25,11 @@ struct simulation_error : std::runtime_error {
 };
 
 namespace detail {
+/// Shortest text that reads back as v ("1e-06", not "9.9999999999999995e-07"); "nan", "inf".
 inline std::string format_value(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  if (r.ec == std::errc()) return std::string(buf, r.ptr);
   std::ostringstream os;
   os.precision(17);
   os << v;
@@ -34,8 +40,8 @@ inline std::string format_value(double v) {
 /// Throws invalid_parameter "parameter 'name' = value is outside the allowed range RANGE".
 [[noreturn]] inline void throw_invalid(std::string_view name, double value, std::string_view range) {
   std::ostringstream os;
-  os.precision(17);
-  os << "hfdem: parameter '" << name << "' = " << value << " is outside the allowed range " << range;
+  os << "hfdem: parameter '" << name << "' = " << detail::format_value(value) << " is outside the allowed range "
+     << range;
   throw invalid_parameter(os.str());
 }
 
@@ -43,8 +49,7 @@ namespace detail {
 [[noreturn]] inline void throw_interval(std::string_view name, double v, char open, double lo, double hi,
                                         char close) {
   std::ostringstream os;
-  os.precision(17);
-  os << open << lo << ", " << hi << close;
+  os << open << format_value(lo) << ", " << format_value(hi) << close;
   throw_invalid(name, v, os.str());
 }
 }  // namespace detail

@@ -40,17 +40,26 @@ constexpr rot<D, S> rot_zero() {
   else return rot<D, S>::Zero();
 }
 
+namespace detail {
+/// a x b in 3D, written out: Eigen's MatrixBase::cross is only declared by <Eigen/Core> (its
+/// definition lives in <Eigen/Geometry>, which this header does not include).
+template <Scalar S>
+inline vec<dim3, S> cross3(const vec<dim3, S>& a, const vec<dim3, S>& b) {
+  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
+}
+}  // namespace detail
+
 /// omega x r: the velocity of a point at lever arm r on a body spinning at omega.
 template <Scalar S>
 inline vec<dim2, S> cross(S omega, const vec<dim2, S>& r) { return {-omega * r.y(), omega * r.x()}; }
 template <Scalar S>
-inline vec<dim3, S> cross(const vec<dim3, S>& omega, const vec<dim3, S>& r) { return omega.cross(r); }
+inline vec<dim3, S> cross(const vec<dim3, S>& omega, const vec<dim3, S>& r) { return detail::cross3(omega, r); }
 
 /// r x F: the moment of force F applied at lever arm r (scalar in 2D).
 template <Scalar S>
 inline S moment_of(const vec<dim2, S>& r, const vec<dim2, S>& f) { return r.x() * f.y() - r.y() * f.x(); }
 template <Scalar S>
-inline vec<dim3, S> moment_of(const vec<dim3, S>& r, const vec<dim3, S>& f) { return r.cross(f); }
+inline vec<dim3, S> moment_of(const vec<dim3, S>& r, const vec<dim3, S>& f) { return detail::cross3(r, f); }
 
 /// Component of a rotation along a unit axis n (2D: the rotation itself).
 template <Scalar S>

@@ -11,18 +11,24 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <type_traits>
 
 namespace hfdem::integrate {
 
 namespace detail {
-/// min over free particles of sqrt(m/K_tr), sqrt(I/K_rot) (MODEL.md §1.4, PFC form).
+/// min over free degrees of freedom of sqrt(m/K_tr), sqrt(I/K_rot) (MODEL.md §1.4, PFC form).
+/// A particle whose translations (rotation) are all fixed does not limit the translational
+/// (rotational) step; in 2D "all translations" is x and y (fix_z does not exist there).
 template <Dimension D, Scalar S>
 S min_critical_dt(const particle_store<D, S>& ps, std::span<const S> ktr, std::span<const S> krot) {
+  constexpr std::uint8_t translations =
+      std::is_same_v<D, dim2> ? std::uint8_t(fix_x | fix_y) : std::uint8_t(fix_x | fix_y | fix_z);
   S best = std::numeric_limits<S>::infinity();
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    if ((ps.fixity[i] & fix_all) == fix_all) continue;
-    if (ktr[i] > 0) best = std::min(best, std::sqrt(ps.inertial_mass[i] / ktr[i]));
-    if (krot[i] > 0) best = std::min(best, std::sqrt(ps.inertial_moment[i] / krot[i]));
+    const bool moves = (ps.fixity[i] & translations) != translations;
+    const bool turns = (ps.fixity[i] & fix_rotation) == 0;
+    if (moves && ktr[i] > 0) best = std::min(best, std::sqrt(ps.inertial_mass[i] / ktr[i]));
+    if (turns && krot[i] > 0) best = std::min(best, std::sqrt(ps.inertial_moment[i] / krot[i]));
   }
   return best;
 }
@@ -76,6 +82,9 @@ struct density_scaling {
     }
   };
   static constexpr bool needs_stiffness = true;
+  /// Inertial masses depend on the contacts: the simulation re-estimates as soon as a particle
+  /// that kept its true mass (no loaded contact anywhere at the last estimate) is loaded.
+  static constexpr bool scales_mass = true;
   template <Dimension D, Scalar S>
   static S update(const params& p, particle_store<D, S>& ps, std::span<const S> ktr, std::span<const S> krot) {
     const S scale = S(p.dt / p.safety) * S(p.dt / p.safety);

@@ -159,6 +159,11 @@ class simulation {
     update_contacts();
     if (dt_dirty_ || dt <= 0 || step_count % settings.timestep.interval == 0) update_timestep();
     compute_forces();
+    if constexpr (requires { requires timestep_type::scales_mass; }) {
+      // Density scaling: a particle that kept its true mass (nothing was loaded at the last
+      // estimate) must not be integrated with it at the scaled step once it is loaded.
+      if (unscaled_left_ && unscaled_particle_loaded()) update_timestep();
+    }
     record_failures();
     sum_forces();
     const std::size_t bad =
@@ -191,7 +196,7 @@ class simulation {
   void update_contacts(bool force = false) {
     const auto view = particle_view();
     bool rebuild = force || topology_dirty_ || search_.needs_rebuild(view);
-    if (!rebuild && search_.skin() > 0) {
+    if (!rebuild) {  // walls move on their own; with skin 0 any wall motion needs a rebuild
       for (std::size_t w = 0; w < walls.size() && !rebuild; ++w)
         rebuild = w >= wall_ref_.size() || (walls[w].p0 - wall_ref_[w]).norm() > S(0.5) * search_.skin();
     }
@@ -491,6 +496,9 @@ class simulation {
         if (s.wall_index < kw.size() && kw[s.wall_index] > 0) s.kn_wall = kw[s.wall_index];
     }
     dt = timestep_type::update(settings.timestep, particles, std::span<const S>(ktr_), std::span<const S>(krot_));
+    unscaled_left_ = false;
+    for (std::size_t i = 0; i < n && !unscaled_left_; ++i)
+      unscaled_left_ = ktr_[i] == 0 && particles.inertial_mass[i] == particles.mass[i];
     if (!(dt > 0) || !std::isfinite(dt)) {
       std::ostringstream os;
       os << "hfdem: step " << step_count << ": timestep estimate is " << dt << " (not a positive number)";
@@ -683,9 +691,44 @@ class simulation {
 
   /// MODEL.md §1.1 step 6: servo velocities, then move walls.
   void move_walls() {
-    for (auto& s : servos)
-      if (s.wall_index < walls.size()) walls[s.wall_index].velocity = s.velocity(walls, particles.thickness, dt);
+    for (auto& s : servos) {
+      if (s.wall_index >= walls.size()) continue;
+      // The wall stiffness is refreshed by stiffness-based time steps; a fixed step never
+      // computes it, so take it from the wall's contacts the first time the wall touches.
+      if (!(s.kn_wall > 0) && walls[s.wall_index].contacts > 0) s.kn_wall = wall_stiffness(s.wall_index);
+      walls[s.wall_index].velocity = s.velocity(walls, particles.thickness, dt);
+    }
     for (auto& w : walls) w.translate(vec_t(w.velocity * dt));
+  }
+
+  /// True when a loaded contact (non-zero force) touches a particle that had no loaded contact
+  /// at the last estimate and still has its true inertial mass.
+  bool unscaled_particle_loaded() const {
+    const std::size_t n = particles.size();
+    auto unscaled = [&](std::uint32_t p) {
+      return (ktr_.size() != n || ktr_[p] == 0) && particles.inertial_mass[p] == particles.mass[p];
+    };
+    for (std::size_t c = 0; c < contacts.size(); ++c)
+      if (!(contacts.flags[c] & contact_replaced) && contacts.force[c].squaredNorm() > 0 &&
+          (unscaled(contacts.pair[c].i) || unscaled(contacts.pair[c].j)))
+        return true;
+    for (std::size_t c = 0; c < joints.size(); ++c)
+      if (joints.force[c].squaredNorm() > 0 && (unscaled(joints.pair[c].i) || unscaled(joints.pair[c].j)))
+        return true;
+    for (std::size_t c = 0; c < wall_contacts.size(); ++c)
+      if (wall_contacts.force[c].squaredNorm() > 0 && unscaled(wall_contacts.pair[c].j)) return true;
+    return false;
+  }
+
+  /// Largest normal stiffness of the disc contacts of wall w [N/m] (0 without contacts).
+  S wall_stiffness(std::size_t w) const {
+    S kw = 0;
+    for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
+      const auto [wi, p] = wall_contacts.pair[c];
+      if (wi != w) continue;
+      kw = std::max(kw, wall_law::stiffness(settings.wall, wall_contacts.state[c], wall_kinematics(wi, p, S(0))).kn);
+    }
+    return kw;
   }
 
   [[noreturn]] void fail_non_finite(std::size_t i) const {
@@ -709,6 +752,7 @@ class simulation {
   bool topology_dirty_ = true;
   bool dt_dirty_ = true;
   bool any_failure_ = false;
+  bool unscaled_left_ = true;  ///< some particle kept its true mass at the last estimate (density scaling)
   bool validated_ = false;
 };
 

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+/// \file Shared pieces of the two SPEC §3 (R2) flow-validation examples: the command line
+/// (--out DIR, --scheme explicit|implicit, --quiet), a rigid square disc packing as a
+/// simulation, the step-time schedule for the implicit solver, error norms, the domain VTK file
+/// and the profile pictures (tools/flow_profiles.py).
+#pragma once
+#include <hfdem/flow/coupling.hpp>
+#include <hfdem/io/json.hpp>
+#include <hfdem/io/pictures.hpp>
+#include <hfdem/io/vtk.hpp>
+#include <hfdem/model/simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace flow_validation {
+
+using v2 = hfdem::vec<hfdem::dim2, double>;
+
+/// Rigid discs: no mechanical step is run (flow_only schedule), the model only stores them.
+struct rigid_model : hfdem::default_policies<hfdem::dim2, double> {
+  using damping = hfdem::integrate::no_damping;
+  using timestep = hfdem::integrate::fixed_timestep;
+};
+using sim_t = hfdem::simulation<rigid_model>;
+
+struct options {
+  std::string out = "flow_out";
+  std::string scheme = "implicit";
+  bool quiet = false;
+};
+
+inline options parse(int argc, char** argv, const char* name) {
+  options o;
+  for (int a = 1; a < argc; ++a) {
+    const std::string s = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) {
+        std::fprintf(stderr, "%s: option %s needs a value\n", name, s.c_str());
+        std::exit(2);
+      }
+      return argv[++a];
+    };
+    if (s == "--out") o.out = value();
+    else if (s == "--scheme") o.scheme = value();
+    else if (s == "--quiet") o.quiet = true;
+    else if (s == "--help" || s == "-h") {
+      std::printf("usage: %s [--out DIR] [--scheme explicit|implicit] [--quiet]\n", name);
+      std::exit(0);
+    } else {
+      std::fprintf(stderr, "%s: unknown option '%s' (try --help)\n", name, s.c_str());
+      std::exit(2);
+    }
+  }
+  if (o.scheme != "explicit" && o.scheme != "implicit") {
+    std::fprintf(stderr, "%s: --scheme must be explicit or implicit, not '%s'\n", name, o.scheme.c_str());
+    std::exit(2);
+  }
+  std::filesystem::create_directories(o.out);
+  return o;
+}
+
+/// Adds one fixed disc; contacts are found by the simulation's search.
+inline void add_disc(sim_t& sim, const v2& x, double r) {
+  const std::size_t i = sim.particles.add(x, r, 2650.0);
+  sim.particles.fixity[i] = hfdem::fix_all;
+}
+
+/// A simulation holding nothing yet, with contact parameters that validate (never stepped).
+inline void configure(sim_t& sim, double R) {
+  sim.settings.contact.contact = {.emod = 1e9, .kratio = 1.0, .fric = 0.5};
+  sim.settings.contact.bond = {.pb_emod = 1e9, .pb_kratio = 1.0, .pb_ten = 1e6, .pb_coh = 1e6, .pb_fa = 30};
+  sim.settings.contact_margin = 1e-6 * R;  // touching lattice neighbours are candidates
+}
+
+/// Implicit (backward Euler) step: dt_0 while t < dt_0 / ratio, then ratio * t (geometric
+/// growth), never above dt_max; the caller shortens it to land on output times.
+inline double implicit_step(double t, double dt0, double ratio, double dt_max) {
+  return std::min(dt_max, std::max(dt0, ratio * t));
+}
+
+struct norms {
+  double rms = 0, max = 0;
+};
+inline norms error_norms(const std::vector<double>& a, const std::vector<double>& b) {
+  norms n;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double e = a[k] - b[k];
+    n.rms += e * e;
+    n.max = std::max(n.max, std::abs(e));
+  }
+  n.rms = a.empty() ? 0.0 : std::sqrt(n.rms / double(a.size()));
+  return n;
+}
+
+/// The domains as polygons (points = disc centres) with pressure [Pa], pore area [m^2]
+/// (volume / thickness), polygon area [m^2], held flag and wellbore flag.
+template <class Coupling>
+void write_domains_vtp(const std::string& path, const sim_t& sim, const Coupling& cf) {
+  const auto& net = cf.network();
+  const auto& st = cf.state();
+  std::span<const v2> x(sim.particles.position);
+  hfdem::io::vtk_polydata vtp;
+  vtp.set_points(sim.particles.position);
+  std::vector<std::int64_t> off, conn;
+  std::vector<double> p, area, poly;
+  std::vector<std::uint8_t> held, well;
+  for (std::size_t d = 0; d < net.num_domains(); ++d) {
+    for (std::size_t v : net.domain_cycle(d)) conn.push_back(std::int64_t(v));
+    off.push_back(std::int64_t(conn.size()));
+    p.push_back(st.pressure[d]);
+    area.push_back(net.volume(d) / net.thickness());
+    poly.push_back(net.signed_area(net.domain_face(d), x));
+    held.push_back(st.fixed[d]);
+    well.push_back(d == net.wellbore() ? 1 : 0);
+  }
+  vtp.set_polys(off, conn);
+  vtp.add_cell_array("pressure_Pa", p);
+  vtp.add_cell_array("pore_area_m2", area);
+  vtp.add_cell_array("polygon_area_m2", poly);
+  vtp.add_cell_array("held", held);
+  vtp.add_cell_array("wellbore", well);
+  vtp.set_time(cf.flow_time());
+  vtp.write(path);
+}
+
+/// P_D profiles picture: tools/flow_profiles.py SUMMARY --out PNG.
+inline bool profiles_picture(const std::string& summary, const std::string& png, const std::string& xlabel,
+                             bool quiet) {
+  hfdem::io::picture_options po;
+  po.quiet = quiet;
+#ifdef HFDEM_SOURCE_DIR
+  po.script = std::string(HFDEM_SOURCE_DIR) + "/tools/flow_profiles.py";
+#else
+  po.script = "tools/flow_profiles.py";
+#endif
+  return hfdem::io::make_picture({summary, "--x", xlabel, "--out", png}, po);
+}
+
+}  // namespace flow_validation

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// rock_specimen: build the SPEC.md §2 calibration specimen of one material (MODEL.md §6
+// genesis), install 1 MPa isotropic stress with the servo walls, write DIR/summary.json and
+// DIR/specimen.vtp (and a picture when tools/hfdem_plots.py exists).
+//   rock_specimen --material mortar --out DIR [--seed N] [--rmin m] [--quiet]
+#include <CLI/CLI.hpp>
+
+#include <hfdem/io/json.hpp>
+#include <hfdem/io/progress.hpp>
+#include <hfdem/specimen/genesis.hpp>
+
+#include "particles_vtk.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+using namespace hfdem;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Build a bonded-disc rock specimen (SPEC.md §2) and confine it at 1 MPa"};
+  std::string material = "mortar", out = "rock_specimen_out";
+  std::uint64_t seed = 1;
+  double rmin = 0, confinement = 1e6;
+  bool quiet = false;
+  app.add_option("--material", material, "lean_shale, rich_shale, sandstone1, sandstone2 or mortar");
+  app.add_option("--out", out, "output directory")->required();
+  app.add_option("--seed", seed, "packing seed");
+  app.add_option("--rmin", rmin, "smallest radius [m] (default: the material's 0.3 mm)");
+  app.add_option("--confinement", confinement, "isotropic confining stress [Pa]");
+  app.add_flag("--quiet,-q", quiet, "no progress output");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const auto& mat = specimen::material_by_name(material);
+    specimen::genesis_params p{.width = mat.width, .height = mat.height, .r_min = rmin > 0 ? rmin : mat.r_min,
+                               .ratio = mat.ratio, .seed = seed};
+    p.validate();
+    std::filesystem::create_directories(out);
+    const auto t0 = std::chrono::steady_clock::now();
+    simulation<specimen::genesis_model> sim;
+    specimen::genesis_report rep;
+    io::progress_reporter progress({.total = double(4 * p.loose_cycles + p.stress_iterations * p.stress_cycles +
+                                                    p.servo_cycles),
+                                    .quiet = quiet, .label = "rock_specimen " + material});
+    auto v = specimen::generate(sim, mat, p, rep, [&](std::string_view, const auto& s) {
+      progress.update(s.step_count, double(s.time));
+    });
+    progress.finish();
+    const double t_genesis = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto conf = specimen::install_confinement(sim, v, confinement, confinement, p);
+    const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto st = specimen::wall_stresses(sim, v);
+    const auto box = specimen::box_of(sim, v);
+
+    io::json_value j = io::json_value::object();
+    j["material"] = std::string(mat.name);
+    j["seed"] = double(seed);
+    j["width"] = p.width;
+    j["height"] = p.height;
+    j["box_width"] = box.width();
+    j["box_height"] = box.height();
+    j["r_min"] = p.r_min;
+    j["ratio"] = p.ratio;
+    j["particles"] = double(sim.particles.size());
+    j["contacts"] = double(specimen::active_contacts(sim));
+    j["bonds"] = double(sim.bond_count());
+    j["porosity"] = specimen::porosity(sim, v);
+    j["porosity_target"] = p.porosity;
+    j["floaters"] = double(rep.floaters);
+    j["floater_fraction"] = double(rep.floaters) / double(sim.particles.size());
+    j["cracks_during_confinement"] = double(sim.cracks.events.size());
+    auto ws = io::json_value::array();
+    for (double s : st) ws.push_back(s / 1e6);
+    j["wall_stress_MPa"] = ws;
+    j["confinement_MPa"] = confinement / 1e6;
+    j["confinement_converged"] = conf.converged;
+    j["cycles_genesis"] = double(rep.cycles);
+    j["cycles_confinement"] = double(conf.cycles);
+    j["wall_time_genesis_s"] = t_genesis;
+    j["wall_time_s"] = wall_time;
+    io::write_json_atomic(out + "/summary.json", j);
+    examples::write_particles_vtp(sim, out + "/specimen.vtp");
+
+    const std::string plots = std::string(HFDEM_SOURCE_DIR) + "/tools/hfdem_plots.py";
+    if (std::filesystem::exists(plots) && std::string(HFDEM_PYTHON).size()) {
+      const std::string cmd = std::string(HFDEM_PYTHON) + " " + plots + " specimen " + out + "/specimen.vtp " + out +
+                              "/specimen.png";
+      if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "rock_specimen: picture failed (%s)\n", cmd.c_str());
+    } else if (!quiet) {
+      std::fprintf(stderr, "rock_specimen: %s not found, no picture\n", plots.c_str());
+    }
+    std::printf("%s seed %llu: %zu discs, %zu bonds, porosity %.4f, walls %.3f %.3f %.3f %.3f MPa, %.1f s\n",
+                std::string(mat.name).c_str(), (unsigned long long)seed, sim.particles.size(), sim.bond_count(),
+                specimen::porosity(sim, v), st[0] / 1e6, st[1] / 1e6, st[2] / 1e6, st[3] / 1e6, wall_time);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rock_specimen: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: MIT
+// Specimen generation (MODEL.md §6): materials table, radii, genesis, wellbore, notch, bad input.
+#include <doctest/doctest.h>
+
+#include <hfdem/specimen/genesis.hpp>
+#include <hfdem/specimen/joints.hpp>
+#include <hfdem/specimen/materials.hpp>
+#include <hfdem/specimen/radii.hpp>
+#include <hfdem/specimen/wellbore.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace hfdem;
+using namespace hfdem::specimen;
+
+namespace {
+
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const invalid_parameter& e) {
+    return e.what();
+  }
+  return "(no invalid_parameter thrown)";
+}
+
+/// One small specimen (10 mm x 20 mm, R_min 0.3 mm, about 330 discs), generated once.
+struct small_specimen {
+  simulation<genesis_model> sim;
+  genesis_report report;
+  rectangle_vessel vessel;
+  genesis_params params;
+  explicit small_specimen(std::uint64_t seed = 7) {
+    params = {.width = 10e-3, .height = 20e-3, .seed = seed};
+    vessel = generate(sim, material_by_name("mortar"), params, report);
+  }
+};
+
+small_specimen& shared_specimen() {
+  static small_specimen s;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("materials: SPEC §2 table values and lookup") {
+  const auto& m = material_by_name("mortar");
+  CHECK(m.density == 2650);
+  CHECK(m.emod == doctest::Approx(18e9));
+  CHECK(m.kratio == doctest::Approx(0.9));
+  CHECK(m.pb_ten == doctest::Approx(1000e6));
+  CHECK(m.pb_coh == doctest::Approx(60e6));
+  CHECK(m.pb_fa == 66);
+  CHECK(m.height == doctest::Approx(95.25e-3));
+  CHECK(m.width == doctest::Approx(38.1e-3));
+  const auto& rs = material_by_name("rich_shale");
+  CHECK(rs.kratio == 1.5);
+  CHECK(rs.kratio_assumed);
+  CHECK(rs.pb_kratio == 2);
+  CHECK(rs.height == doctest::Approx(60e-3));
+  CHECK(rs.width == doctest::Approx(30e-3));
+  CHECK(std::isnan(material_by_name("sandstone1").targets.tensile_strength.value));
+  CHECK(material_by_name("lean_shale").targets.ucs.value == doctest::Approx(125e6));
+  const auto p = contact_params(material_by_name("sandstone2"));
+  CHECK(p.contact.emod == doctest::Approx(5.5e9));
+  CHECK(p.bond.pb_ten == doctest::Approx(800e6));
+  CHECK(p.bond.pb_rmul == 1);
+  const std::string msg = message_of([] { (void)material_by_name("granite"); });
+  CHECK(msg.find("material") != std::string::npos);
+  CHECK(msg.find("granite") != std::string::npos);
+  CHECK(msg.find("sandstone2") != std::string::npos);
+}
+
+TEST_CASE("radii: uniform in (R_min, ratio R_min), mean within 2 %, exact area fill") {
+  rng g(3);
+  const radius_params p{.r_min = 0.3e-3, .ratio = 1.66};
+  const auto r = draw_radii(g, p, 20000);
+  double sum = 0;
+  for (double x : r) {
+    REQUIRE(x >= p.r_min);
+    REQUIRE(x <= p.r_max());
+    sum += x;
+  }
+  CHECK(std::abs(sum / r.size() - p.mean()) / p.mean() < 0.02);
+  const double area = 1e-4;
+  const auto ra = draw_radii_for_area(g, p, area);
+  double a = 0;
+  for (double x : ra) {
+    CHECK(x >= p.r_min);
+    CHECK(x <= p.r_max() * (1 + 1e-12));
+    a += hfdem::pi * x * x;
+  }
+  CHECK(a == doctest::Approx(area).epsilon(1e-9));
+}
+
+TEST_CASE("genesis: porosity, radii, wall stresses, bonds and floaters of a small specimen") {
+  auto& s = shared_specimen();
+  const auto& p = s.params;
+  // The expansion takes the fixed vessel exactly to n_t + loose_margin (MODEL.md §6 step 1).
+  CHECK(s.report.porosity_expanded == doctest::Approx(p.porosity + p.loose_margin).epsilon(1e-9));
+  // After sigma_0 the packing is jammed: its porosity is the frictionless jamming porosity of
+  // this small box (walls loosen the packing); measured 0.18-0.19 for 10 mm x 20 mm.
+  const double n = porosity(s.sim, s.vessel);
+  CHECK(n > 0.17);
+  CHECK(n < 0.20);
+  // Independent porosity: disc areas over the box from the wall positions.
+  const auto b = box_of(s.sim, s.vessel);
+  double solid = 0, rmin = 1, rmax = 0, rsum = 0;
+  for (double r : s.sim.particles.radius) {
+    solid += hfdem::pi * r * r;
+    rmin = std::min(rmin, r);
+    rmax = std::max(rmax, r);
+    rsum += r;
+  }
+  CHECK(n == doctest::Approx(1 - solid / ((b.x1 - b.x0) * (b.y1 - b.y0))));
+  CHECK(rmin >= p.r_min * (1 - 1e-9));
+  CHECK(rmax <= p.ratio * p.r_min * (1 + 1e-9));
+  const double mean = 0.5 * (1 + p.ratio) * p.r_min;
+  CHECK(std::abs(rsum / s.sim.particles.size() - mean) / mean < 0.03);  // ~330 draws: 3 sigma ~ 3 %
+  CHECK(s.report.lost == 0);
+  CHECK(s.report.bonds == s.sim.bond_count());
+  CHECK(s.report.bonds > s.sim.particles.size());  // a connected bonded assembly: > 1 bond per disc
+  // Floaters (< 3 contacts within the bond gap, walls included): stated bound 15 %.
+  CHECK(double(s.report.floaters) / s.sim.particles.size() < 0.15);
+}
+
+TEST_CASE("genesis: confinement reaches 1 MPa on every wall within 1 %") {
+  auto& s = shared_specimen();
+  const auto r = install_confinement(s.sim, s.vessel, 1e6, 1e6, s.params);
+  CHECK(r.converged);
+  const auto st = wall_stresses(s.sim, s.vessel);
+  for (double x : st) CHECK(std::abs(x - 1e6) <= 0.01 * 1e6);
+  CHECK(s.sim.cracks.events.empty());  // 1 MPa is far below the bond strengths
+}
+
+TEST_CASE("genesis: same seed gives the identical specimen, another seed a different one") {
+  small_specimen a(11), b(11), c(12);
+  REQUIRE(a.sim.particles.size() == b.sim.particles.size());
+  bool same = true;
+  for (std::size_t i = 0; i < a.sim.particles.size(); ++i)
+    same = same && a.sim.particles.position[i] == b.sim.particles.position[i] &&
+           a.sim.particles.radius[i] == b.sim.particles.radius[i];
+  CHECK(same);
+  CHECK(a.report.bonds == b.report.bonds);
+  bool differ = a.sim.particles.size() != c.sim.particles.size();
+  for (std::size_t i = 0; !differ && i < a.sim.particles.size(); ++i)
+    differ = a.sim.particles.position[i] != c.sim.particles.position[i];
+  CHECK(differ);
+}
+
+TEST_CASE("wellbore: removes exactly the discs whose centre is inside the circle") {
+  small_specimen s(5);
+  const wellbore_params w{.x = 5e-3, .y = 10e-3, .radius = 2e-3, .min_contacts = 0};
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < s.sim.particles.size(); ++i) {
+    const auto& x = s.sim.particles.position[i];
+    inside += (x - vec<dim2, double>(w.x, w.y)).norm() < w.radius;
+  }
+  const std::size_t n0 = s.sim.particles.size();
+  const auto rep = carve_wellbore(s.sim, w);
+  CHECK(inside > 0);
+  CHECK(rep.removed_inside == inside);
+  CHECK(s.sim.particles.size() == n0 - inside);
+  for (std::size_t i = 0; i < s.sim.particles.size(); ++i)
+    CHECK((s.sim.particles.position[i] - vec<dim2, double>(w.x, w.y)).norm() >= w.radius);
+  // Then the loose rim discs (< 2 contacts) go, and none is left at the rim.
+  const auto rep2 = carve_wellbore(s.sim, {.x = w.x, .y = w.y, .radius = w.radius, .min_contacts = 2});
+  CHECK(rep2.removed_inside == 0);
+  const auto n = contact_counts(s.sim);
+  for (std::size_t i = 0; i < s.sim.particles.size(); ++i) {
+    const auto& x = s.sim.particles.position[i];
+    if ((x - vec<dim2, double>(w.x, w.y)).norm() - s.sim.particles.radius[i] < w.radius + 4 * 0.498e-3)
+      CHECK(n[i] >= 2);
+  }
+}
+
+TEST_CASE("notch: joints exactly on the contacts whose centre line crosses the segment") {
+  small_specimen s(5);
+  carve_wellbore(s.sim, {.x = 5e-3, .y = 10e-3, .radius = 1.5e-3});
+  // Count independently: bonded contacts whose centre segment crosses the notch line.
+  const notch_params np{.x = 5e-3, .y = 10e-3, .wellbore_radius = 1.5e-3, .length = 1.5e-3, .angle = 0};
+  const double xa = np.x - 3e-3, xb = np.x + 3e-3, y = np.y;
+  std::size_t expected = 0;
+  s.sim.update_contacts(true);
+  for (std::size_t c = 0; c < s.sim.contacts.size(); ++c) {
+    const auto [i, j] = s.sim.contacts.pair[c];
+    if (s.sim.pair_kinematics(i, j, 0).gap() > 0) continue;
+    const auto& p = s.sim.particles.position[i];
+    const auto& q = s.sim.particles.position[j];
+    if ((p.y() - y) * (q.y() - y) >= 0) continue;
+    const double xc = p.x() + (y - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
+    expected += xc > xa && xc < xb;
+  }
+  const auto r = install_notch(s.sim, np, notch_joint_params(material_by_name("mortar")));
+  CHECK(expected > 0);
+  CHECK(r.contacts == expected);
+  CHECK(s.sim.joints.size() == expected);
+  CHECK(s.sim.joint_sets[r.set].joint_normal.y() == doctest::Approx(1.0));
+}
+
+TEST_CASE("bad parameters throw invalid_parameter naming the parameter and value") {
+  auto msg = [](genesis_params p) { return message_of([&] { p.validate(); }); };
+  CHECK(msg({.ratio = 0.9}).find("'ratio' = 0.9") != std::string::npos);
+  CHECK(msg({.r_min = 0}).find("'r_min' = 0") != std::string::npos);
+  CHECK(msg({.r_min = -1e-3}).find("'r_min'") != std::string::npos);
+  CHECK(msg({.porosity = 1.2}).find("'porosity' = 1.2") != std::string::npos);
+  CHECK(msg({.porosity = 0}).find("'porosity' = 0") != std::string::npos);
+  CHECK(msg({.porosity = std::nan("")}).find("'porosity' = nan") != std::string::npos);
+  CHECK(msg({.width = std::nan("")}).find("'width'") != std::string::npos);
+  CHECK(msg({.sigma0 = -1}).find("'sigma0'") != std::string::npos);
+  CHECK(message_of([] { radius_params{.r_min = 1e-3, .ratio = 0.5}.validate(); }).find("'ratio' = 0.5") !=
+        std::string::npos);
+  CHECK(message_of([] { wellbore_params{.radius = 0}.validate(); }).find("'radius'") != std::string::npos);
+  CHECK(message_of([] { (void)material_by_name(""); }).find("'material'") != std::string::npos);
+}
