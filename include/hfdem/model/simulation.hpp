@@ -389,7 +389,7 @@ class simulation {
   }
 
   /// Contact kinematics of particles i < j for a step of length step_dt (velocities as now).
-  kinematics pair_kinematics(std::uint32_t i, std::uint32_t j, S step_dt) const {
+  [[gnu::always_inline]] inline kinematics pair_kinematics(std::uint32_t i, std::uint32_t j, S step_dt) const {
     const vec_t& xa = particles.position[i];
     const vec_t& xb = particles.position[j];
     const S ra = particles.radius[i], rb = particles.radius[j];
@@ -463,7 +463,8 @@ class simulation {
     ktr_.assign(n, 0);
     krot_.assign(n, 0);
     if constexpr (timestep_type::needs_stiffness) {
-      std::vector<Eigen::Matrix<S, D::value, 1>> kdir(n, Eigen::Matrix<S, D::value, 1>::Zero());
+      auto& kdir = kdir_;  // member buffers: no allocation once grown
+      kdir.assign(n, vec_t::Zero());
       auto add = [&](std::size_t p, const contact_stiffness<S>& st, const vec_t& nrm, S lever) {
         for (int a = 0; a < D::value; ++a) kdir[p][a] += (st.kn - st.ks) * nrm[a] * nrm[a] + st.ks;
         krot_[p] += st.ks * lever * lever + st.krot;
@@ -483,7 +484,8 @@ class simulation {
         add(i, st, k.normal, S(0));
         add(j, st, k.normal, S(0));
       }
-      std::vector<S> kw(walls.size(), 0);
+      auto& kw = kwall_;
+      kw.assign(walls.size(), S(0));
       for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
         const auto [w, p] = wall_contacts.pair[c];
         const auto k = wall_kinematics(w, p, S(0));
@@ -747,7 +749,8 @@ class simulation {
   std::vector<search::pair_ij> wall_pairs_;
   std::vector<vec_t> wall_ref_;
   std::vector<std::uint32_t> adj_offset_, adj_, fill_;
-  std::vector<S> ktr_, krot_;
+  std::vector<S> ktr_, krot_, kwall_;
+  std::vector<vec_t> kdir_;
   S extra_margin_ = 0;
   bool topology_dirty_ = true;
   bool dt_dirty_ = true;
