@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 // rock_specimen: build the SPEC.md §2 calibration specimen of one material (MODEL.md §6
 // genesis), install 1 MPa isotropic stress with the servo walls, write DIR/summary.json and
-// DIR/specimen.vtp (and a picture when tools/hfdem_plots.py exists).
+// DIR/specimen.vtp, the VTK series (particles/contacts/walls .pvd), the picture CSVs and
+// DIR/specimen.png (when python3 with matplotlib is there; it says so when not).
 //   rock_specimen --material mortar --out DIR [--seed N] [--rmin m] [--quiet]
 #include <CLI/CLI.hpp>
 
 #include <hfdem/io/json.hpp>
+#include <hfdem/io/pictures.hpp>
 #include <hfdem/io/progress.hpp>
+#include <hfdem/io/simulation_output.hpp>
 #include <hfdem/specimen/genesis.hpp>
 
 #include "particles_vtk.hpp"
@@ -83,15 +86,14 @@ int main(int argc, char** argv) {
     j["wall_time_s"] = wall_time;
     io::write_json_atomic(out + "/summary.json", j);
     examples::write_particles_vtp(sim, out + "/specimen.vtp");
-
-    const std::string plots = std::string(HFDEM_SOURCE_DIR) + "/tools/hfdem_plots.py";
-    if (std::filesystem::exists(plots) && std::string(HFDEM_PYTHON).size()) {
-      const std::string cmd = std::string(HFDEM_PYTHON) + " " + plots + " specimen " + out + "/specimen.vtp " + out +
-                              "/specimen.png";
-      if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "rock_specimen: picture failed (%s)\n", cmd.c_str());
-    } else if (!quiet) {
-      std::fprintf(stderr, "rock_specimen: %s not found, no picture\n", plots.c_str());
-    }
+    io::vtk_series series(out);  // particles, contacts/bonds and walls, one .pvd per layer
+    series.write(sim, 0.0);
+    io::write_picture_csvs(sim, out);
+    if (io::make_picture({"specimen", "--particles", out + "/particles.csv", "--title",
+                          std::string(mat.name) + " specimen, seed " + std::to_string(seed), "--out",
+                          out + "/specimen.png"},
+                         {.quiet = quiet}))
+      if (!quiet) std::fprintf(stderr, "rock_specimen: wrote %s/specimen.png\n", out.c_str());
     std::printf("%s seed %llu: %zu discs, %zu bonds, porosity %.4f, walls %.3f %.3f %.3f %.3f MPa, %.1f s\n",
                 std::string(mat.name).c_str(), (unsigned long long)seed, sim.particles.size(), sim.bond_count(),
                 specimen::porosity(sim, v), st[0] / 1e6, st[1] / 1e6, st[2] / 1e6, st[3] / 1e6, wall_time);
