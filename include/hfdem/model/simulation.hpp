@@ -91,14 +91,19 @@ class simulation {
   void validate() {
     settings.contact.validate();
     // Walls default to the discs' linear stiffness, frictionless (thesis walls, MODEL.md §5).
-    if constexpr (requires { settings.contact.contact; settings.wall.emod; } &&
-                  std::is_same_v<std::remove_cvref_t<decltype(settings.contact.contact)>,
-                                 typename wall_law::params>) {
-      if (settings.wall.emod == 0 && settings.wall.rule != contact::stiffness_rule::direct) {
-        settings.wall = settings.contact.contact;
-        settings.wall.fric = 0;
+    using cp = typename contact_law::params;
+    using wp = typename wall_law::params;
+    auto default_wall = [&](const wp& from) {
+      if constexpr (requires(wp w) { w.emod; w.rule; w.fric; }) {
+        if (settings.wall.emod == 0 && settings.wall.rule != contact::stiffness_rule::direct &&
+            settings.wall.kn == 0) {
+          settings.wall = from;
+          settings.wall.fric = 0;
+        }
       }
-    }
+    };
+    if constexpr (requires(cp c) { { c.contact } -> std::convertible_to<wp>; }) default_wall(settings.contact.contact);
+    else if constexpr (std::is_same_v<cp, wp>) default_wall(settings.contact);
     if (!walls.empty()) settings.wall.validate();
     settings.damping.validate();
     settings.integrator.validate();
