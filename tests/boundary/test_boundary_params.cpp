@@ -2,6 +2,8 @@
 // Bad input to walls and servos throws hfdem::invalid_parameter naming the parameter and value.
 #include <doctest/doctest.h>
 
+#include "support/invalid_input.hpp"
+
 #include "support/mech_rigs.hpp"
 
 #include <limits>
@@ -11,23 +13,9 @@ using namespace hfdem;
 using test::mech::vec2;
 using test::mech::vec3;
 
-namespace {
-constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
-template <class F>
-void throws_named(F&& f, const std::string& name, const std::string& value) {
-  CAPTURE(name);
-  bool thrown = false;
-  try {
-    f();
-  } catch (const invalid_parameter& e) {
-    thrown = true;
-    const std::string w = e.what();
-    CHECK(w.find("'" + name + "'") != std::string::npos);
-    CHECK(w.find(value) != std::string::npos);
-  }
-  CHECK(thrown);
-}
-}  // namespace
+using test::nan_v;
+using test::rejects;
+using test::throws_named;
 
 TEST_CASE("servo::params rejects NaN target, alpha outside (0, 1), non-positive speed cap") {
   using P = boundary::servo<dim2, double>::params;

@@ -3,6 +3,8 @@
 // parameter and its value (STYLE: validate() with the core/error.hpp checks).
 #include <doctest/doctest.h>
 
+#include "support/invalid_input.hpp"
+
 #include "support/mech_rigs.hpp"
 
 #include <limits>
@@ -11,26 +13,9 @@
 using namespace hfdem;
 using test::mech::vec2;
 
-namespace {
-constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
-
-/// validate() throws invalid_parameter whose message names `name` and shows `value`.
-template <class P>
-void rejects(const P& p, const std::string& name, const std::string& value) {
-  CAPTURE(name);
-  CAPTURE(value);
-  bool thrown = false;
-  try {
-    p.validate();
-  } catch (const invalid_parameter& e) {
-    thrown = true;
-    const std::string w = e.what();
-    CHECK(w.find("'" + name + "'") != std::string::npos);
-    CHECK(w.find(value) != std::string::npos);
-  }
-  CHECK(thrown);
-}
-}  // namespace
+using test::nan_v;
+using test::rejects;
+using test::throws_named;
 
 TEST_CASE("linear::params rejects zero/negative moduli and stiffness, negative friction, bad dashpots, NaN") {
   using P = contact::linear<dim2, double>::params;

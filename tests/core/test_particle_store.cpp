@@ -3,6 +3,8 @@
 // persistent ids), error messages, the shear rotation helper, 3D cross products, crack log.
 #include <doctest/doctest.h>
 
+#include "support/invalid_input.hpp"
+
 #include "support/mech_rigs.hpp"
 
 #include <Eigen/Geometry>
@@ -14,23 +16,9 @@ using namespace hfdem;
 using test::mech::vec2;
 using test::mech::vec3;
 
-namespace {
-constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
-template <class F>
-void throws_named(F&& f, const std::string& name, const std::string& value) {
-  CAPTURE(name);
-  bool thrown = false;
-  try {
-    f();
-  } catch (const invalid_parameter& e) {
-    thrown = true;
-    const std::string w = e.what();
-    CHECK(w.find("'" + name + "' = " + value) != std::string::npos);
-    CHECK(w.find("allowed range") != std::string::npos);
-  }
-  CHECK(thrown);
-}
-}  // namespace
+using test::nan_v;
+using test::rejects;
+using test::throws_named;
 
 TEST_CASE("particle_store: disc m = rho pi R^2 t, I = m R^2 / 2, sphere m = 4/3 pi R^3 rho, I = 2/5 m R^2") {
   particle_store<dim2, double> ps;

@@ -3,6 +3,8 @@
 // parameter and its value.
 #include <doctest/doctest.h>
 
+#include "support/invalid_input.hpp"
+
 #include "support/mech_rigs.hpp"
 
 #include <limits>
@@ -10,25 +12,9 @@
 
 using namespace hfdem;
 
-namespace {
-constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
-template <class P, class F>
-void rejects(const P& ok, F&& change, const std::string& name, const std::string& value) {
-  CAPTURE(name);
-  P p = ok;
-  change(p);
-  bool thrown = false;
-  try {
-    p.validate();
-  } catch (const invalid_parameter& e) {
-    thrown = true;
-    const std::string w = e.what();
-    CHECK(w.find("'" + name + "'") != std::string::npos);
-    CHECK(w.find(value) != std::string::npos);
-  }
-  CHECK(thrown);
-}
-}  // namespace
+using test::nan_v;
+using test::rejects;
+using test::throws_named;
 
 TEST_CASE("damping params: alpha outside (0, 1) or NaN, negative viscous coefficient") {
   using L = integrate::local_damping::params;
