@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
     j["porosity"] = specimen::porosity(sim, v);
     j["porosity_target"] = p.porosity;
     j["floaters"] = double(rep.floaters);
+    j["floaters_removed"] = double(rep.floaters_removed);
     j["floater_fraction"] = double(rep.floaters) / double(sim.particles.size());
     j["cracks_during_confinement"] = double(sim.cracks.events.size());
     auto ws = io::json_value::array();

@@ -215,3 +215,24 @@ TEST_CASE("bad parameters throw invalid_parameter naming the parameter and value
   CHECK(message_of([] { wellbore_params{.radius = 0}.validate(); }).find("'radius'") != std::string::npos);
   CHECK(message_of([] { (void)material_by_name(""); }).find("'material'") != std::string::npos);
 }
+
+TEST_CASE("genesis: floating-particle removal deletes exactly the discs that touch nothing") {
+  using namespace hfdem::specimen;
+  // Two runs of the same seed: one keeps every disc, one removes those with no near contact.
+  auto run = [](int below) {
+    simulation<genesis_model> sim;
+    genesis_params p{.width = 8e-3, .height = 8e-3, .seed = 3, .remove_below_contacts = below};
+    genesis_report rep;
+    const auto v = generate(sim, material_by_name("mortar"), p, rep);
+    const auto n = near_contacts(sim, v, p.bond_gap * p.r_min);
+    std::size_t free_discs = 0;
+    for (int c : n) free_discs += c == 0;
+    return std::tuple{rep, sim.particles.size(), free_discs};
+  };
+  const auto [rep0, n0, free0] = run(0);
+  const auto [rep1, n1, free1] = run(1);
+  CHECK(rep0.floaters_removed == 0);
+  CHECK(rep1.floaters_removed == free0);  // the same packing up to the removal
+  CHECK(n1 == n0 - free0);
+  CHECK(free1 == 0);
+}

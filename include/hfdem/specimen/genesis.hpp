@@ -53,6 +53,11 @@ struct genesis_params {
   /// A disc with fewer contacts within the bond gap (walls included) is a floater n_f [-], >= 1.
   int floater_contacts = 3;
   int floater_rounds = 0;     ///< enlargement passes [-], >= 0 (0: floaters only counted)
+  /// Floating-particle removal: discs with fewer than this many near contacts (walls
+  /// included) after the floater stage are deleted [-], >= 0 (0, the default: none removed;
+  /// 1: the discs that touch nothing, which no bond could hold — in small boxes near jamming
+  /// these rattlers are many, and removing them raises the porosity by several per cent).
+  int remove_below_contacts = 0;
   double initial_radius_factor = 0.5;  ///< size at placement / final size [-] in (0, 1] (P&C: 1/2)
   /// The expansion goes to n_t + loose_margin (a loose packing); the sigma_0 radius changes then
   /// bring it to jamming from below [-], >= 0, n_t + loose_margin < 1.
@@ -90,6 +95,7 @@ struct genesis_params {
     require_positive("sigma0", sigma0);
     if (floater_contacts < 1) throw_invalid("floater_contacts", floater_contacts, "[1, inf)");
     if (floater_rounds < 0) throw_invalid("floater_rounds", floater_rounds, "[0, inf)");
+    if (remove_below_contacts < 0) throw_invalid("remove_below_contacts", remove_below_contacts, "[0, inf)");
     require_open("initial_radius_factor", initial_radius_factor, 0, 1.0 + 1e-12);
     require_non_negative("loose_margin", loose_margin);
     if (!(porosity + loose_margin < 1)) throw_invalid("porosity + loose_margin", porosity + loose_margin, "(0, 1)");
@@ -135,6 +141,7 @@ struct genesis_report {
   std::size_t floaters_initial = 0;        ///< before elimination
   std::size_t floaters = 0;                ///< after elimination
   std::size_t floaters_enlarged = 0;       ///< enlargements done (a disc may count in several rounds)
+  std::size_t floaters_removed = 0;        ///< discs deleted by floating-particle removal
   std::size_t lost = 0;                    ///< discs found outside the vessel and removed
   std::size_t bonds = 0;
   std::uint64_t cycles = 0;                ///< all genesis cycles
@@ -546,6 +553,17 @@ rectangle_vessel generate(simulation<M>& sim, const material& mat, const genesis
     if (changed == 0) break;
     report.floaters_enlarged += changed;
     floaters = find_floaters(sim, v, p.floater_contacts, gap);
+  }
+  if (p.remove_below_contacts > 0) {
+    // Floating-particle removal: a disc touching nothing carries no load and gets no bond.
+    const auto loose = find_floaters(sim, v, p.remove_below_contacts, gap);
+    if (!loose.empty()) {
+      std::vector<bool> keep(sim.particles.size(), true);
+      for (std::size_t i : loose) keep[i] = false;
+      sim.remove_particles(keep);
+      report.floaters_removed = loose.size();
+      floaters = find_floaters(sim, v, p.floater_contacts, gap);
+    }
   }
   detail::inertia_floor(sim, emod_floor);
   report.floaters = floaters.size();
