@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 /// \file Shared pieces of the two SPEC §3 (R2) flow-validation examples: the command line
-/// (--out DIR, --scheme explicit|implicit, --quiet), a rigid square disc packing as a
+/// (--out DIR, --scheme explicit|implicit, --quiet, --checkpoint-every N[s], --restart FILE),
+/// checkpoint / restart helpers (io/coupled_checkpoint.hpp), a rigid square disc packing as a
 /// simulation, the step-time schedule for the implicit solver, error norms, the domain VTK file
 /// and the profile pictures (tools/flow_profiles.py).
 #pragma once
 #include <hfdem/flow/coupling.hpp>
+#include <hfdem/io/coupled_checkpoint.hpp>
+#include <hfdem/io/csv.hpp>
 #include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 #include <hfdem/io/vtk.hpp>
@@ -12,9 +15,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,7 +38,13 @@ struct options {
   std::string out = "flow_out";
   std::string scheme = "implicit";
   bool quiet = false;
+  std::uint64_t checkpoint_steps = 0;   ///< --checkpoint-every N: every N flow steps (0: never)
+  double checkpoint_seconds = 0;        ///< --checkpoint-every Ts: every T simulated (fluid) seconds
+  std::string restart;                  ///< --restart FILE: continue from this checkpoint
 };
+
+/// The checkpoint of a run: DIR/checkpoint.hfdem (the previous one kept as .prev).
+inline std::string checkpoint_path(const options& o) { return o.out + "/checkpoint.hfdem"; }
 
 inline options parse(int argc, char** argv, const char* name) {
   options o;
@@ -49,8 +60,23 @@ inline options parse(int argc, char** argv, const char* name) {
     if (s == "--out") o.out = value();
     else if (s == "--scheme") o.scheme = value();
     else if (s == "--quiet") o.quiet = true;
+    else if (s == "--restart") o.restart = value();
+    else if (s == "--checkpoint-every") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      const bool seconds = end && std::string(end) == "s";
+      if (!(x > 0) || (!seconds && (*end != '\0' || x != std::floor(x)))) {
+        std::fprintf(stderr, "%s: --checkpoint-every needs N (flow steps, > 0) or Ts (simulated seconds), not '%s'\n",
+                     name, v.c_str());
+        std::exit(2);
+      }
+      if (seconds) o.checkpoint_seconds = x;
+      else o.checkpoint_steps = std::uint64_t(x);
+    }
     else if (s == "--help" || s == "-h") {
-      std::printf("usage: %s [--out DIR] [--scheme explicit|implicit] [--quiet]\n", name);
+      std::printf("usage: %s [--out DIR] [--scheme explicit|implicit] [--quiet] [--checkpoint-every N|Ts]\n"
+                  "       [--restart FILE]   (checkpoints: DIR/checkpoint.hfdem, previous kept as .prev)\n", name);
       std::exit(0);
     } else {
       std::fprintf(stderr, "%s: unknown option '%s' (try --help)\n", name, s.c_str());
@@ -63,6 +89,71 @@ inline options parse(int argc, char** argv, const char* name) {
   }
   std::filesystem::create_directories(o.out);
   return o;
+}
+
+/// When a run writes its next checkpoint: every N flow steps, or each time the fluid clock
+/// passes a multiple of T seconds (recomputed from the clock after a restart).
+struct checkpoint_schedule {
+  std::uint64_t every_steps = 0;
+  double every_seconds = 0;
+  double next_t = 0;
+  explicit checkpoint_schedule(const options& o) : every_steps(o.checkpoint_steps), every_seconds(o.checkpoint_seconds) {}
+  /// Continue after a restart at fluid time t.
+  void resume(double t) {
+    if (every_seconds > 0) next_t = (std::floor(t / every_seconds) + 1) * every_seconds;
+  }
+  /// After flow step number `steps` reaching fluid time t: is a checkpoint due?
+  bool due(std::uint64_t steps, double t) {
+    if (every_steps > 0) return steps % every_steps == 0;
+    if (every_seconds > 0 && t >= next_t) {
+      resume(t);
+      return true;
+    }
+    return false;
+  }
+};
+
+/// Pressure snapshots <-> one flat checkpoint section (rows of equal length).
+inline void put_snapshots(hfdem::io::archive_writer& w, const std::string& name,
+                          const std::vector<std::vector<double>>& snap) {
+  std::vector<double> flat;
+  for (const auto& s : snap) flat.insert(flat.end(), s.begin(), s.end());
+  w.put(name, flat);
+  w.put_scalar(name + ".rows", std::uint64_t(snap.size()));
+}
+inline std::vector<std::vector<double>> get_snapshots(const hfdem::io::archive_reader& r, const std::string& name) {
+  const auto flat = r.get<double>(name);
+  const auto rows = r.get_scalar<std::uint64_t>(name + ".rows");
+  if (rows == 0) return {};
+  if (flat.size() % rows != 0) throw hfdem::io::checkpoint_error("hfdem: checkpoint '" + r.path() + "': bad '" + name + "'");
+  const std::size_t m = flat.size() / rows;
+  std::vector<std::vector<double>> snap;
+  for (std::size_t k = 0; k < rows; ++k) snap.emplace_back(flat.begin() + long(k * m), flat.begin() + long((k + 1) * m));
+  return snap;
+}
+
+/// Refuses a checkpoint of another example or scheme.
+inline void check_run(const hfdem::io::archive_reader& r, const std::string& example, const std::string& scheme) {
+  const std::string e = r.get_string("run.example"), s = r.get_string("run.scheme");
+  if (e != example || s != scheme)
+    throw hfdem::io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: written by " + e + " --scheme " + s +
+                                      ", this is " + example + " --scheme " + scheme);
+}
+
+/// A CSV time series that survives restarts: a fresh run starts the file; a restart cuts it
+/// back to the `bytes` it had at the checkpoint and appends. bytes() flushes first.
+inline std::unique_ptr<hfdem::io::csv_writer> series_csv(const std::string& path, std::vector<std::string> cols,
+                                                         bool restart, std::uint64_t bytes) {
+  hfdem::io::csv_options co;
+  if (restart) {
+    std::filesystem::resize_file(path, bytes);
+    co.append = true;
+  }
+  return std::make_unique<hfdem::io::csv_writer>(path, std::move(cols), co);
+}
+inline std::uint64_t csv_bytes(hfdem::io::csv_writer& w) {
+  w.flush();
+  return std::uint64_t(std::filesystem::file_size(w.path()));
 }
 
 /// Adds one fixed disc; contacts are found by the simulation's search.

@@ -5,6 +5,12 @@
 // the steady flow rate (Darcy); the same run with P_i = 8 MPa must give the same permeability.
 //
 //   build/examples/flow_linear --out out/flow_linear [--scheme explicit|implicit] [--quiet]
+//                              [--checkpoint-every N|Ts] [--restart out/flow_linear/checkpoint.hfdem]
+//
+// --checkpoint-every writes DIR/checkpoint.hfdem (previous kept as .prev) every N flow steps or
+// T fluid seconds: rigid discs, the coupling, which of the two runs, the output cursor
+// (segment, snapshots, bytes of boundary_flow.csv) and the first run's results; --restart
+// continues from it to the same end and the same summary.json (but wall_time_s).
 //
 // Writes DIR/summary.json, DIR/profile_<k>.csv (x_D, P_D simulated, P_D analytical, one row per
 // domain), DIR/pressures.csv (every domain at every requested time), DIR/boundary_flow.csv,
@@ -50,8 +56,31 @@ struct run_result {
   double worst_rms = 0;
 };
 
+void put_result(io::archive_writer& w, const run_result& r) {
+  w.put("run.first.values", std::vector<double>{r.k, r.q, r.mass_error, double(r.domains), double(r.steps), r.worst_rms});
+  io::json_value pr = io::json_value::array();
+  for (const auto& p : r.profiles) pr.push_back(p);
+  w.put_string("run.first.profiles", io::to_json(pr));
+}
+run_result get_result(const io::archive_reader& r) {
+  const auto v = r.get<double>("run.first.values");
+  if (v.size() != 6) throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "': bad 'run.first.values'");
+  run_result rr;
+  rr.k = v[0];
+  rr.q = v[1];
+  rr.mass_error = v[2];
+  rr.domains = std::size_t(v[3]);
+  rr.steps = std::size_t(v[4]);
+  rr.worst_rms = v[5];
+  const io::json_value pr = io::parse_json(r.get_string("run.first.profiles"));
+  for (std::size_t k = 0; k < pr.size(); ++k) rr.profiles.push_back(pr[k]);
+  return rr;
+}
+
+/// One run; `index` 0 (P_i = 5 MPa, writes files) or 1; `first` = run 0's result (kept in
+/// run 1's checkpoints); `restart`: continue from o.restart.
 template <class Solver>
-run_result run(const options& o, double Pi, bool write) {
+run_result run(const options& o, double Pi, bool write, std::uint64_t index, const run_result* first, bool restart) {
   const auto t0 = std::chrono::steady_clock::now();
   sim_t sim;
   configure(sim, R);
@@ -82,11 +111,40 @@ run_result run(const options& o, double Pi, bool write) {
     xd.push_back(std::clamp((net.centroid(d, std::span<const v2>(sim.particles.position)).x() - x_left) / L, 0.0, 1.0));
   }
   std::vector<std::vector<double>> snap;  // pressures at the requested times
-  std::unique_ptr<io::csv_writer> flow_csv;
-  if (write) flow_csv = std::make_unique<io::csv_writer>(o.out + "/boundary_flow.csv",
-                                                         std::vector<std::string>{"t_s", "q_in_left_m3s", "q_out_right_m3s"});
-  const bool implicit = std::is_same_v<Solver, fl::implicit_solver<double>>;
+  // output cursor: segment 0..5 = the requested times, 6.. = steady-state rounds of 500 s
+  std::uint64_t segment = 0, csv_at = 0;
+  double segment_start = 0;
   std::size_t steps = 0;
+  checkpoint_schedule ckpt(o);
+  if (restart) {
+    io::load_run_checkpoint(o.restart, sim, cf, [&](const io::archive_reader& r) {
+      check_run(r, "flow_linear", o.scheme);
+      segment = r.get_scalar<std::uint64_t>("run.segment");
+      segment_start = r.get_scalar<double>("run.segment_start");
+      steps = std::size_t(r.get_scalar<std::uint64_t>("run.steps"));
+      csv_at = r.get_scalar<std::uint64_t>("run.csv_bytes");
+      snap = get_snapshots(r, "run.snapshots");
+    });
+    ckpt.resume(cf.flow_time());
+    if (!o.quiet) std::fprintf(stderr, "flow_linear: run %d restarted at t = %.9g s (%zu steps)\n", int(index), cf.flow_time(), steps);
+  }
+  std::unique_ptr<io::csv_writer> flow_csv;
+  if (write) flow_csv = series_csv(o.out + "/boundary_flow.csv", {"t_s", "q_in_left_m3s", "q_out_right_m3s"}, restart, csv_at);
+  auto save = [&] {
+    if (flow_csv) csv_at = csv_bytes(*flow_csv);
+    io::save_run_checkpoint(checkpoint_path(o), sim, cf, [&](io::archive_writer& w) {
+      w.put_string("run.example", "flow_linear");
+      w.put_string("run.scheme", o.scheme);
+      w.put_scalar("run.index", index);
+      w.put_scalar("run.segment", segment);
+      w.put_scalar("run.segment_start", segment_start);
+      w.put_scalar("run.steps", std::uint64_t(steps));
+      w.put_scalar("run.csv_bytes", csv_at);
+      put_snapshots(w, "run.snapshots", snap);
+      if (first) put_result(w, *first);
+    });
+  };
+  const bool implicit = std::is_same_v<Solver, fl::implicit_solver<double>>;
   auto step_to = [&](double t_end, double ratio) {
     while (cf.flow_time() < t_end) {
       double h = implicit ? implicit_step(cf.flow_time(), 0.25, ratio, 500.0) : cf.stable_dt();
@@ -96,16 +154,21 @@ run_result run(const options& o, double Pi, bool write) {
       ++steps;
       if (flow_csv)
         flow_csv->row(cf.flow_time(), -cf.state().reservoir_flow_rate[res_left], cf.state().reservoir_flow_rate[res_right]);
+      if (ckpt.due(steps, cf.flow_time())) save();
     }
   };
-  for (double t : times) {
-    step_to(t, 0.01);
-    snap.push_back(cf.state().pressure);
-  }
-  // steady state: continue until inflow and outflow agree to 1e-10 (or t_D ~ 6)
+  // the requested times, then steady state: continue until inflow and outflow agree to 1e-10
+  // (or t_D ~ 6); each steady round runs 500 s from its start
   double q_in = 0, q_out = 0;
-  for (int k = 0; k < 400; ++k) {
-    step_to(cf.flow_time() + 500.0, 0.05);
+  for (; segment < times.size() + 400; ++segment) {
+    if (segment < times.size()) {
+      step_to(times[segment], 0.01);
+      snap.push_back(cf.state().pressure);
+      segment_start = cf.flow_time();
+      continue;
+    }
+    step_to(segment_start + 500.0, 0.05);
+    segment_start = cf.flow_time();
     q_in = -cf.state().reservoir_flow_rate[res_left];
     q_out = cf.state().reservoir_flow_rate[res_right];
     if (std::abs(q_in - q_out) <= 1e-10 * std::abs(q_out)) break;
@@ -166,8 +229,16 @@ run_result run(const options& o, double Pi, bool write) {
 template <class Solver>
 int main_for(const options& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const run_result a = run<Solver>(o, 5e6, true);
-  const run_result b = run<Solver>(o, 8e6, false);
+  std::uint64_t start = 0;  // the run a restart continues
+  run_result a;
+  if (!o.restart.empty()) {
+    const io::archive_reader r(o.restart, io::checkpoint_version);
+    check_run(r, "flow_linear", o.scheme);
+    start = r.get_scalar<std::uint64_t>("run.index");
+    if (start == 1) a = get_result(r);
+  }
+  if (start == 0) a = run<Solver>(o, 5e6, true, 0, nullptr, !o.restart.empty());
+  const run_result b = run<Solver>(o, 8e6, false, 1, &a, start == 1);
   io::json_value s = io::json_value::object();
   s["example"] = "flow_linear";
   s["scheme"] = o.scheme;

@@ -6,7 +6,12 @@
 // permeability from the steady wellbore pressure.
 //
 //   build/examples/flow_radial --out out/flow_radial [--scheme explicit|implicit] [--quiet]
-//                              [--radius R] [--no-plug] [--cut C]
+//                              [--radius R] [--no-plug] [--cut C] [--checkpoint-every N|Ts]
+//                              [--restart out/flow_radial/checkpoint.hfdem]
+//
+// --checkpoint-every writes DIR/checkpoint.hfdem (previous kept as .prev) every N flow steps or
+// T fluid seconds (discs, coupling, output cursor: segment, snapshots, bytes of wellbore.csv);
+// --restart (with the same --radius/--no-plug/--cut) continues to the same end and summary.
 //
 // The hole is filled by a rigid plug disc that touches no other disc (a floater, MODEL.md §8.1
 // step 4) so that the wellbore domain stores almost no fluid, as the analytical solution
@@ -105,9 +110,40 @@ int run(const options& o, const extra_options& xo) {
   // wellbore storage in the dimensionless form C_D = C / (2 pi phi c_t h R_w^2), C = V_w / K_eff
   const double C_D = (net.volume(wb) / cf.effective_bulk_modulus()) / (2 * hfdem::pi * phi * (1 / Kf) * Rw * Rw);
 
-  io::csv_writer wcsv(o.out + "/wellbore.csv", {"t_s", "P_w_Pa"});
-  const bool implicit = std::is_same_v<Solver, fl::implicit_solver<double>>;
+  // output cursor: segment 0..4 = the requested times, 5.. = steady-state rounds of 1000 s
+  std::vector<std::vector<double>> snap;
+  std::uint64_t segment = 0, csv_at = 0;
+  double segment_start = 0, before = 0;
   std::size_t steps = 0;
+  checkpoint_schedule ckpt(o);
+  if (!o.restart.empty()) {
+    io::load_run_checkpoint(o.restart, sim, cf, [&](const io::archive_reader& r) {
+      check_run(r, "flow_radial", o.scheme);
+      segment = r.get_scalar<std::uint64_t>("run.segment");
+      segment_start = r.get_scalar<double>("run.segment_start");
+      before = r.get_scalar<double>("run.before");
+      steps = std::size_t(r.get_scalar<std::uint64_t>("run.steps"));
+      csv_at = r.get_scalar<std::uint64_t>("run.csv_bytes");
+      snap = get_snapshots(r, "run.snapshots");
+    });
+    ckpt.resume(cf.flow_time());
+    if (!o.quiet) std::fprintf(stderr, "flow_radial: restarted at t = %.9g s (%zu steps)\n", cf.flow_time(), steps);
+  }
+  const auto wcsv = series_csv(o.out + "/wellbore.csv", {"t_s", "P_w_Pa"}, !o.restart.empty(), csv_at);
+  auto save = [&] {
+    csv_at = csv_bytes(*wcsv);
+    io::save_run_checkpoint(checkpoint_path(o), sim, cf, [&](io::archive_writer& w) {
+      w.put_string("run.example", "flow_radial");
+      w.put_string("run.scheme", o.scheme);
+      w.put_scalar("run.segment", segment);
+      w.put_scalar("run.segment_start", segment_start);
+      w.put_scalar("run.before", before);
+      w.put_scalar("run.steps", std::uint64_t(steps));
+      w.put_scalar("run.csv_bytes", csv_at);
+      put_snapshots(w, "run.snapshots", snap);
+    });
+  };
+  const bool implicit = std::is_same_v<Solver, fl::implicit_solver<double>>;
   auto step_to = [&](double t_end, double ratio, double dt_max) {
     while (cf.flow_time() < t_end) {
       double h = implicit ? implicit_step(cf.flow_time(), 0.1, ratio, dt_max) : cf.stable_dt();
@@ -115,21 +151,26 @@ int run(const options& o, const extra_options& xo) {
       if (rest <= h * (1 + 1e-9)) h = rest;
       cf.flow_step(h);
       ++steps;
-      if (implicit || steps % 20 == 0) wcsv.row(cf.flow_time(), cf.state().pressure[wb]);
+      if (implicit || steps % 20 == 0) wcsv->row(cf.flow_time(), cf.state().pressure[wb]);
+      if (ckpt.due(steps, cf.flow_time())) save();
     }
   };
-  std::vector<std::vector<double>> snap;
-  for (double t : times) {
-    step_to(t, 0.01, 200.0);
-    snap.push_back(cf.state().pressure);
-  }
-  // steady state: continue until the wellbore pressure changes by < 1e-9 Pa/s x 1000 s
+  // the requested times, then steady state: continue until the wellbore pressure changes by
+  // < 1e-9 Pa/s x 1000 s; each steady round runs 1000 s from its start
   double pw_ss = cf.state().pressure[wb];
-  for (int k = 0; k < 200; ++k) {
-    const double before = cf.state().pressure[wb];
-    step_to(cf.flow_time() + 1000.0, 0.05, 1000.0);
+  for (; segment < times.size() + 200; ++segment) {
+    if (segment < times.size()) {
+      step_to(times[segment], 0.01, 200.0);
+      snap.push_back(cf.state().pressure);
+      segment_start = cf.flow_time();
+      before = cf.state().pressure[wb];
+      continue;
+    }
+    step_to(segment_start + 1000.0, 0.05, 1000.0);
     pw_ss = cf.state().pressure[wb];
     if (std::abs(pw_ss - before) < 1e-6 * std::abs(Pi - pw_ss)) break;
+    segment_start = cf.flow_time();
+    before = pw_ss;
   }
   const double k = an::radial_permeability(q_prod, net.thickness(), Pi - pw_ss, mu, Re, Rw);  // MODEL.md §10.5
   const auto& led = cf.state().ledger;

@@ -37,6 +37,11 @@
 /// domains at construction (A_d = polygon area of domain d), so that the network stores
 /// phi c_f per unit bulk volume, as the continuum model it is compared with. Default 0: the
 /// network's own pore volumes with K_f.
+///
+/// Checkpoints (issue 3 item 5, docs/outputs.md): save() adds "flow.*" sections to an
+/// io::save_checkpoint; load(), or the restore constructor, continues bit-identically. The
+/// network is rebuilt from its construction inputs (kept in built_x_ / built_r_), never from
+/// the contacts at restart time.
 #pragma once
 #include <hfdem/contact/concepts.hpp>
 #include <hfdem/core/error.hpp>
@@ -48,16 +53,19 @@
 #include <hfdem/flow/network.hpp>
 #include <hfdem/flow/pressure_forces.hpp>
 #include <hfdem/model/contact_array.hpp>
+#include <hfdem/io/binary_archive.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <span>
 #include <string>
 #include <type_traits>
+#include <typeinfo>
 #include <variant>
 #include <vector>
 
@@ -147,6 +155,10 @@ struct coupling_params {
 /// Where a graph edge reads its contact data.
 enum class edge_source : std::uint8_t { contact, joint };
 
+/// Version of the "flow.*" checkpoint sections written by coupled_flow::save(); bump it when
+/// their layout or meaning changes.
+inline constexpr std::uint32_t coupling_checkpoint_version = 1;
+
 // ------------------------------------------------------------------------------ coupling
 
 template <class Sim, class Law, class Solver>
@@ -177,6 +189,20 @@ class coupled_flow {
     init();
   }
 
+  /// \brief Restore mode: the coupling saved by save() in the checkpoint `r`, on `sim`, which
+  /// must already hold the restored simulation (io::load_checkpoint). Nothing is read from the
+  /// current contacts, nothing is pinned (the pins are in the restored contact flags) and sim
+  /// is not touched except event_clock; parameters, law parameters and schedule come from the
+  /// checkpoint. The solver is default-constructed.
+  coupled_flow(Sim& sim, const io::archive_reader& r) : sim_(sim), solver_(), net_(empty_network()) { load(r); }
+  /// The same with solver parameters (they are not stored in the checkpoint).
+  template <class SP>
+    requires std::constructible_from<Solver, const SP&>
+  coupled_flow(Sim& sim, const io::archive_reader& r, const SP& solver_params)
+      : sim_(sim), solver_(solver_params), net_(empty_network()) {
+    load(r);
+  }
+
   coupled_flow(const coupled_flow&) = delete;
   coupled_flow& operator=(const coupled_flow&) = delete;
   ~coupled_flow() {
@@ -186,6 +212,8 @@ class coupled_flow {
  private:
   void init() {
     lp_.validate();
+    built_x_.assign(sim_.particles.position.begin(), sim_.particles.position.end());  // checkpoint: rebuild inputs
+    built_r_.assign(sim_.particles.radius.begin(), sim_.particles.radius.end());
     if (const auto* s = std::get_if<sub_cycled>(&schedule_)) s->validate();
     fluid_eff_ = p_.fluid;
     if (p_.storage_porosity > 0) {
@@ -392,7 +420,247 @@ class coupled_flow {
     seen_rebuild_ = sim_.rebuild_count;
   }
 
+  // ---- checkpoint / restart (issue 3 item 5) ---------------------------------------------
+
+  /// \brief Adds the coupling's sections ("flow.*") to a checkpoint: parameters, law
+  /// parameters, schedule, the inputs the network was built from (edge list, edge sources,
+  /// side reservoirs, disc centres and radii at construction), the flow_state, the fluid
+  /// clock, K_eff, the fluid forces written last, the aperture inputs, the edge -> contact map
+  /// and the schedule / cache counters. Pair with io::save_checkpoint (as its `extra`).
+  void save(io::archive_writer& w) const {
+    w.put_scalar("flow.version", coupling_checkpoint_version);
+    w.put_string("flow.type", typeid(coupled_flow).name());
+    w.put("flow.params", param_values(p_));
+    if constexpr (std::is_trivially_copyable_v<law_params>) w.put_scalar("flow.law_params", lp_);
+    const auto* sc = std::get_if<sub_cycled>(&schedule_);
+    w.put("flow.schedule", std::vector<std::uint64_t>{std::uint64_t(schedule_.index()), sc ? sc->n_mech : 1});
+    // network inputs
+    std::vector<std::uint64_t> ed;
+    ed.reserve(2 * net_.num_edges());
+    for (const edge& e : net_.edges()) ed.insert(ed.end(), {std::uint64_t(e.i), std::uint64_t(e.j)});
+    w.put("flow.net.edges", ed);
+    std::vector<std::uint8_t> src(source_.size());
+    for (std::size_t e = 0; e < src.size(); ++e) src[e] = std::uint8_t(source_[e]);
+    w.put("flow.net.source", src);
+    w.put("flow.net.side_reservoir", std::vector<std::int32_t>(std::begin(side_res_), std::end(side_res_)));
+    w.put("flow.net.reservoir_pressure", reservoir_pressure_);
+    w.put("flow.net.built_positions", built_x_);
+    w.put("flow.net.built_radii", built_r_);
+    w.put_scalar("flow.net.thickness", net_.thickness());
+    w.put("flow.net.counts", network_counts());
+    w.put_scalar("flow.net.min_volume", net_.min_volume());
+    w.put("flow.net.volumes", net_.volumes());
+    // flow state
+    w.put("flow.state.fluid", fluid_values(state_.fluid));
+    w.put("flow.state.pressure", state_.pressure);
+    w.put("flow.state.source", state_.source);
+    w.put("flow.state.fixed", state_.fixed);
+    w.put("flow.state.reservoir_pressure", state_.reservoir_pressure);
+    w.put("flow.state.aperture", state_.aperture);
+    w.put("flow.state.conductance", state_.conductance);
+    w.put("flow.state.flow_rate", state_.flow_rate);
+    w.put("flow.state.reservoir_flow_rate", state_.reservoir_flow_rate);
+    w.put("flow.state.last_volume", state_.last_volume);
+    const auto& L = state_.ledger;
+    w.put("flow.state.ledger",
+          std::vector<S>{L.injected, L.fixed_supply, L.boundary_outflow, L.floor_added, L.compressed, L.volume_change});
+    w.put("flow.state.ledger.reservoir_outflow", L.reservoir_outflow);
+    w.put_scalar("flow.state.time", state_.time);
+    // coupling
+    w.put("flow.fluid_eff", fluid_values(fluid_eff_));
+    w.put("flow.fluid_force", fluid_force_);
+    w.put("flow.aperture_inputs", per_edge_);
+    std::vector<std::uint64_t> map(edge_contact_.begin(), edge_contact_.end());
+    w.put("flow.edge_contact", map);
+    w.put("flow.counters", std::vector<std::uint64_t>{seen_rebuild_, flow_steps_, prepared_at_, geometry_valid_ ? 1u : 0u});
+    w.put_scalar("flow.time", flow_time_);
+  }
+
+  /// \brief Restores what save() wrote (checkpoint_error naming the file and the reason for a
+  /// wrong section version, another law / solver / model, or a network that does not fit
+  /// `sim`). The network is rebuilt from its construction inputs (not from the current
+  /// contacts); the solver's cached pattern is reset. On an object built by the ordinary
+  /// constructor, construct it BEFORE io::load_checkpoint restores the simulation (the restore
+  /// overwrites the contact list and pins the constructor touched), or use the restore
+  /// constructor after it. Volumes are recomputed from the current positions; if they differ
+  /// from the saved ones (discs moved since the last flow step) the next flow step recomputes
+  /// the geometry, as it would have anyway.
+  void load(const io::archive_reader& r) {
+    const auto ver = r.get_scalar<std::uint32_t>("flow.version");
+    if (ver != coupling_checkpoint_version)
+      refuse(r, "flow sections have version " + std::to_string(ver) + ", this build reads version " +
+                    std::to_string(coupling_checkpoint_version));
+    if (r.get_string("flow.type") != typeid(coupled_flow).name())
+      refuse(r, "it was written by a coupling of another model, aperture law or solver");
+    p_ = params_from(r, r.get<double>("flow.params"));
+    if constexpr (std::is_trivially_copyable_v<law_params>) lp_ = r.get_scalar<law_params>("flow.law_params");
+    const auto sch = r.get<std::uint64_t>("flow.schedule");
+    if (sch.size() != 2 || sch[0] > 2) refuse(r, "bad 'flow.schedule'");
+    if (sch[0] == 0) schedule_ = lock_step{};
+    else if (sch[0] == 1) schedule_ = sub_cycled{sch[1]};
+    else schedule_ = flow_only{};
+    try {
+      p_.validate();
+      lp_.validate();
+      if (const auto* s = std::get_if<sub_cycled>(&schedule_)) s->validate();
+    } catch (const invalid_parameter& e) {
+      refuse(r, std::string("stored parameters are invalid: ") + e.what());
+    }
+    // network from its construction inputs
+    const auto ed = r.get<std::uint64_t>("flow.net.edges");
+    const auto src = r.get<std::uint8_t>("flow.net.source");
+    const auto sides = r.get<std::int32_t>("flow.net.side_reservoir");
+    built_x_ = r.get<vec2>("flow.net.built_positions");
+    built_r_ = r.get<S>("flow.net.built_radii");
+    if (ed.size() % 2 != 0 || src.size() != ed.size() / 2 || sides.size() != 4 || built_r_.size() != built_x_.size())
+      refuse(r, "network sections have inconsistent lengths");
+    if (built_x_.size() != sim_.particles.size())
+      refuse(r, "its pore network was built for " + std::to_string(built_x_.size()) + " particles, the simulation has " +
+                    std::to_string(sim_.particles.size()));
+    std::vector<edge> edges(ed.size() / 2);
+    source_.resize(edges.size());
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      if (ed[2 * e] >= built_x_.size() || ed[2 * e + 1] >= built_x_.size() || src[e] > 1) refuse(r, "bad edge list");
+      edges[e] = edge{std::size_t(ed[2 * e]), std::size_t(ed[2 * e + 1])};
+      source_[e] = edge_source(src[e]);
+    }
+    for (int s = 0; s < 4; ++s) side_res_[s] = sides[s];
+    reservoir_pressure_ = r.get<S>("flow.net.reservoir_pressure");
+    const by_side cls{side_res_[0], side_res_[1], side_res_[2], side_res_[3]};
+    const network_params<S> np{.thickness = r.get_scalar<S>("flow.net.thickness"),
+                               .min_volume_fraction = p_.min_volume_fraction, .wellbore_point = p_.wellbore_point};
+    try {
+      net_ = domain_network<S>(std::span<const vec2>(built_x_), std::span<const S>(built_r_), std::span<const edge>(edges),
+                               np, cls);
+    } catch (const invalid_parameter& e) {
+      refuse(r, std::string("its pore network cannot be rebuilt: ") + e.what());
+    }
+    if (network_counts() != r.get<std::uint64_t>("flow.net.counts") ||
+        !same_bits(net_.min_volume(), r.get_scalar<S>("flow.net.min_volume")))
+      refuse(r, "the rebuilt pore network differs from the saved one");
+    // flow state
+    state_ = flow_state<S>{};
+    state_.fluid = fluid_from(r, r.get<S>("flow.state.fluid"));
+    state_.pressure = r.get<S>("flow.state.pressure");
+    state_.source = r.get<S>("flow.state.source");
+    state_.fixed = r.get<std::uint8_t>("flow.state.fixed");
+    state_.reservoir_pressure = r.get<S>("flow.state.reservoir_pressure");
+    state_.aperture = r.get<S>("flow.state.aperture");
+    state_.conductance = r.get<S>("flow.state.conductance");
+    state_.flow_rate = r.get<S>("flow.state.flow_rate");
+    state_.reservoir_flow_rate = r.get<S>("flow.state.reservoir_flow_rate");
+    state_.last_volume = r.get<S>("flow.state.last_volume");
+    const auto led = r.get<S>("flow.state.ledger");
+    if (led.size() != 6) refuse(r, "bad 'flow.state.ledger'");
+    auto& L = state_.ledger;
+    L.injected = led[0];
+    L.fixed_supply = led[1];
+    L.boundary_outflow = led[2];
+    L.floor_added = led[3];
+    L.compressed = led[4];
+    L.volume_change = led[5];
+    L.reservoir_outflow = r.get<S>("flow.state.ledger.reservoir_outflow");
+    state_.time = r.get_scalar<S>("flow.state.time");
+    try {
+      state_.check(net_);
+    } catch (const invalid_parameter& e) {
+      refuse(r, std::string("flow state does not fit the network: ") + e.what());
+    }
+    // coupling
+    fluid_eff_ = fluid_from(r, r.get<S>("flow.fluid_eff"));
+    fluid_force_ = r.get<vec2>("flow.fluid_force");
+    per_edge_ = r.get<aperture_input<S>>("flow.aperture_inputs");
+    const auto map = r.get<std::uint64_t>("flow.edge_contact");
+    edge_contact_.assign(map.begin(), map.end());
+    const auto cnt = r.get<std::uint64_t>("flow.counters");
+    if (fluid_force_.size() != net_.num_discs() || per_edge_.size() != net_.num_edges() ||
+        edge_contact_.size() != net_.num_edges() || cnt.size() != 4)
+      refuse(r, "coupling sections have inconsistent lengths");
+    scratch_force_.assign(net_.num_discs(), vec2::Zero());
+    seen_rebuild_ = cnt[0];
+    flow_steps_ = cnt[1];
+    prepared_at_ = cnt[2];
+    geometry_valid_ = cnt[3] != 0;
+    flow_time_ = r.get_scalar<S>("flow.time");
+    // volumes: the saved ones are those of the last update, at the positions of that time
+    const auto saved = r.get<S>("flow.net.volumes");
+    net_.update_volumes(positions(), radii());
+    const auto now = net_.volumes();
+    if (saved.size() != now.size()) refuse(r, "bad 'flow.net.volumes'");
+    for (std::size_t d = 0; d < now.size(); ++d)
+      if (!same_bits(saved[d], now[d])) geometry_valid_ = false;
+    if constexpr (requires { solver_.reset(); }) solver_.reset();
+    sim_.event_clock = &flow_time_;
+  }
+
  private:
+  // ---- checkpoint helpers ---------------------------------------------------------------
+  static domain_network<S> empty_network() {
+    return domain_network<S>(std::span<const vec2>(), std::span<const S>(), std::span<const edge>());
+  }
+  [[noreturn]] static void refuse(const io::archive_reader& r, const std::string& why) {
+    throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: coupled_flow: " + why);
+  }
+  static bool same_bits(S a, S b) { return std::memcmp(&a, &b, sizeof(S)) == 0; }
+  std::vector<std::uint64_t> network_counts() const {
+    return {net_.num_discs(), net_.num_edges(), net_.num_domains(), net_.num_pipes(), net_.num_reservoirs(),
+            std::uint64_t(net_.wellbore())};
+  }
+  static std::vector<S> fluid_values(const fluid_params<S>& f) {
+    return {f.bulk_modulus, f.viscosity, S(f.pressure_floor ? 1 : 0)};
+  }
+  static fluid_params<S> fluid_from(const io::archive_reader& r, const std::vector<S>& v) {
+    if (v.size() != 3) refuse(r, "bad fluid parameters");
+    return {v[0], v[1], v[2] != 0};
+  }
+  // coupling_params as a flat list of doubles (bools and enums as small integers); the order
+  // is part of coupling_checkpoint_version.
+  static std::vector<double> param_values(const params& p) {
+    std::vector<double> v = {double(p.fluid.bulk_modulus), double(p.fluid.viscosity), p.fluid.pressure_floor ? 1.0 : 0.0,
+                             double(p.initial_pressure), double(p.gap_tolerance), double(p.storage_porosity),
+                             double(static_cast<int>(p.length_rule)), double(p.reservoir_pipe_length_scale),
+                             double(p.wellbore_pipe_length_scale), double(p.min_volume_fraction),
+                             double(static_cast<int>(p.force_form)), p.apply_forces ? 1.0 : 0.0};
+    for (const auto* s : {&p.sides.left, &p.sides.right, &p.sides.bottom, &p.sides.top})
+      v.insert(v.end(), {s->open ? 1.0 : 0.0, double(s->pressure)});
+    v.insert(v.end(), {p.wellbore_point ? 1.0 : 0.0, p.wellbore_point ? double(p.wellbore_point->x()) : 0.0,
+                       p.wellbore_point ? double(p.wellbore_point->y()) : 0.0, double(p.wellbore_rate),
+                       p.wellbore_pressure ? 1.0 : 0.0, p.wellbore_pressure ? double(*p.wellbore_pressure) : 0.0,
+                       double(p.max_flow_dt)});
+    return v;
+  }
+  static params params_from(const io::archive_reader& r, const std::vector<double>& v) {
+    if (v.size() != 27) refuse(r, "bad 'flow.params' (" + std::to_string(v.size()) + " values, expected 27)");
+    params p;
+    std::size_t k = 0;
+    auto next = [&] { return v[k++]; };
+    p.fluid.bulk_modulus = S(next());
+    p.fluid.viscosity = S(next());
+    p.fluid.pressure_floor = next() != 0;
+    p.initial_pressure = S(next());
+    p.gap_tolerance = S(next());
+    p.storage_porosity = S(next());
+    p.length_rule = static_cast<pipe_length_rule>(int(next()));
+    p.reservoir_pipe_length_scale = S(next());
+    p.wellbore_pipe_length_scale = S(next());
+    p.min_volume_fraction = S(next());
+    p.force_form = static_cast<pressure_force_form>(int(next()));
+    p.apply_forces = next() != 0;
+    for (auto* s : {&p.sides.left, &p.sides.right, &p.sides.bottom, &p.sides.top}) {
+      s->open = next() != 0;
+      s->pressure = S(next());
+    }
+    const bool has_wp = next() != 0;
+    const double wx = next(), wy = next();
+    if (has_wp) p.wellbore_point = vec2(S(wx), S(wy));
+    p.wellbore_rate = S(next());
+    const bool has_pw = next() != 0;
+    const double pw = next();
+    if (has_pw) p.wellbore_pressure = S(pw);
+    p.max_flow_dt = S(next());
+    return p;
+  }
+
   S automatic_dt() {
     const S h = stable_dt();
     if (!std::isfinite(double(h)))
@@ -509,6 +777,8 @@ class coupled_flow {
   std::uint64_t prepared_at_ = 0;
   S flow_time_ = 0;
   bool geometry_valid_ = false;
+  std::vector<vec2> built_x_;  ///< disc centres at construction [m] (checkpoint: network rebuild)
+  std::vector<S> built_r_;     ///< disc radii at construction [m]
 };
 
 }  // namespace hfdem::flow
