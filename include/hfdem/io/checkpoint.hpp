@@ -28,7 +28,7 @@ template <class T>
 std::vector<unsigned char> to_bytes(const std::vector<T>& v) {
   static_assert(std::is_standard_layout_v<T>, "checkpoint: only plain-data values can be stored as bytes");
   std::vector<unsigned char> b(v.size() * sizeof(T));
-  if (!b.empty()) std::memcpy(b.data(), v.data(), b.size());
+  if (!b.empty()) std::memcpy(b.data(), static_cast<const void*>(v.data()), b.size());
   return b;
 }
 template <class T>
@@ -36,7 +36,7 @@ void from_bytes(const std::vector<unsigned char>& b, std::vector<T>& v, const ch
   if (b.size() % sizeof(T) != 0)
     throw checkpoint_error(std::string("hfdem: checkpoint section '") + what + "' has a size that does not match its type");
   v.resize(b.size() / sizeof(T));
-  if (!b.empty()) std::memcpy(v.data(), b.data(), b.size());
+  if (!b.empty()) std::memcpy(static_cast<void*>(v.data()), b.data(), b.size());
 }
 template <class T>
 std::vector<unsigned char> one_to_bytes(const T& x) { return to_bytes(std::vector<T>{x}); }
