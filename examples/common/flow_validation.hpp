@@ -10,6 +10,7 @@
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
+#include <hfdem/io/flow_output.hpp>
 #include <hfdem/io/vtk.hpp>
 #include <hfdem/model/simulation.hpp>
 
@@ -189,35 +190,14 @@ inline norms error_norms(const std::vector<double>& a, const std::vector<double>
   return n;
 }
 
-/// The domains as polygons (points = disc centres) with pressure [Pa], pore area [m^2]
-/// (volume / thickness), polygon area [m^2], held flag and wellbore flag.
+/// The domains (pressure, areas, flags) and the pipes (aperture, flow rate) as VTK layers.
 template <class Coupling>
 void write_domains_vtp(const std::string& path, const sim_t& sim, const Coupling& cf) {
-  const auto& net = cf.network();
-  const auto& st = cf.state();
-  std::span<const v2> x(sim.particles.position);
-  hfdem::io::vtk_polydata vtp;
-  vtp.set_points(sim.particles.position);
-  std::vector<std::int64_t> off, conn;
-  std::vector<double> p, area, poly;
-  std::vector<std::uint8_t> held, well;
-  for (std::size_t d = 0; d < net.num_domains(); ++d) {
-    for (std::size_t v : net.domain_cycle(d)) conn.push_back(std::int64_t(v));
-    off.push_back(std::int64_t(conn.size()));
-    p.push_back(st.pressure[d]);
-    area.push_back(net.volume(d) / net.thickness());
-    poly.push_back(net.signed_area(net.domain_face(d), x));
-    held.push_back(st.fixed[d]);
-    well.push_back(d == net.wellbore() ? 1 : 0);
-  }
-  vtp.set_polys(off, conn);
-  vtp.add_cell_array("pressure_Pa", p);
-  vtp.add_cell_array("pore_area_m2", area);
-  vtp.add_cell_array("polygon_area_m2", poly);
-  vtp.add_cell_array("held", held);
-  vtp.add_cell_array("wellbore", well);
-  vtp.set_time(cf.flow_time());
-  vtp.write(path);
+  hfdem::io::domains_polydata(sim, cf).write(path);
+  std::string pipes = path;
+  const auto dot = pipes.rfind("domains");
+  pipes = dot == std::string::npos ? path + ".pipes.vtp" : pipes.replace(dot, 7, "pipes");
+  hfdem::io::pipes_polydata(sim, cf).write(pipes);
 }
 
 /// P_D profiles picture: tools/flow_profiles.py SUMMARY --out PNG.
