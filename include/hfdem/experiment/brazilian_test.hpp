@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+/// \file Numerical twin of the Brazilian disc test (MODEL.md §7, ISRM) on a specimen made by
+/// specimen::generate: a disc of diameter D is carved from the rectangle (every disc not
+/// wholly inside the circle is removed), the lateral walls are parked out of reach, the bottom
+/// and top walls are brought into touch with the disc and become platens closing at a constant
+/// rate (diametral strain per cycle, speed ramped up smoothly). Recorded: axial stress
+/// = 2F/(pi D t) (the ISRM tensile stress at the centre, F = mean platen force), axial strain =
+/// platen approach / D. Stops after the peak at a set drop; the Brazilian tensile strength is
+/// the peak of the record.
+#pragma once
+#include <hfdem/core/crack_log.hpp>
+#include <hfdem/core/error.hpp>
+#include <hfdem/experiment/history.hpp>
+#include <hfdem/experiment/rig.hpp>
+#include <hfdem/model/simulation.hpp>
+#include <hfdem/specimen/genesis.hpp>
+#include <hfdem/specimen/vessel.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace hfdem::experiment {
+
+/// Settings of a Brazilian test.
+struct brazilian_params {
+  /// Disc diameter D as a fraction of the shorter side of the specimen [-] in (0, 1].
+  double diameter_fraction = 1.0;
+  loading_params loading{};  ///< diametral strain rate per cycle and its ramp
+  /// Stops at the first 5 % drop: the split of the disc. Flat platens keep loading the two
+  /// halves afterwards, and the force may rise again above the splitting load.
+  stop_params stop{.post_peak_fraction = 0.95};
+  std::uint64_t release_cycles = 3000;  ///< cycle cap of the relaxation after carving [-], >= 0
+  specimen::genesis_params equilibrium{};
+
+  void validate() const {
+    require_open("diameter_fraction", diameter_fraction, 0, 1.0 + 1e-12);
+    loading.validate();
+    stop.validate();
+    equilibrium.validate();
+  }
+};
+
+/// Outcome of a Brazilian test.
+struct brazilian_result {
+  test_history history;   ///< axial_stress = 2F/(pi D t), axial_strain = platen approach / D
+  stop_reason reason = stop_reason::step_cap;
+  double diameter = 0;           ///< D [m]
+  double peak_force = 0;         ///< [N]
+  double tensile_strength = 0;   ///< 2 F_peak/(pi D t) [Pa] (analysis::brazilian_tensile_strength)
+  std::size_t discs = 0;         ///< discs in the carved disc [-]
+  std::size_t cracks_before = 0;
+  specimen::stage_report preparation{};
+  std::uint64_t steps = 0;
+};
+
+/// \brief Carves the disc and runs the Brazilian test (the simulation is consumed).
+template <class M>
+brazilian_result run_brazilian(simulation<M>& sim, const specimen::rectangle_vessel& v, const brazilian_params& p) {
+  static_assert(std::is_same_v<typename M::dimension, dim2>, "run_brazilian: 2D only");
+  using R = specimen::rectangle_vessel;
+  using vec_t = vec<dim2, typename M::scalar>;
+  p.validate();
+  brazilian_result out;
+  const auto box = specimen::box_of(sim, v);
+  const double cx = 0.5 * (box.x0 + box.x1), cy = 0.5 * (box.y0 + box.y1);
+  const double radius = 0.5 * p.diameter_fraction * std::min(box.width(), box.height());
+  out.diameter = 2 * radius;
+  specimen::freeze_vessel(sim, v);
+  std::vector<bool> keep(sim.particles.size());
+  for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+    const double d = std::hypot(double(sim.particles.position[i].x()) - cx, double(sim.particles.position[i].y()) - cy);
+    keep[i] = d + double(sim.particles.radius[i]) <= radius;
+  }
+  sim.remove_particles(keep);
+  out.discs = sim.particles.size();
+  park_wall(sim, v, R::left, box.width());
+  park_wall(sim, v, R::right, box.width());
+  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+    const double y = sim.particles.position[i].y(), r = sim.particles.radius[i];
+    y0 = std::min(y0, y - r);
+    y1 = std::max(y1, y + r);
+  }
+  // Platens touching the extreme discs, no load yet.
+  sim.walls[v.wall[R::bottom]].translate(vec_t(0, y0 - wall_y(sim, v, R::bottom)));
+  sim.walls[v.wall[R::top]].translate(vec_t(0, y1 - wall_y(sim, v, R::top)));
+  sim.invalidate();
+  out.preparation = relax(sim, v, p.equilibrium, p.release_cycles);
+  out.cracks_before = sim.cracks.size();
+  for (std::size_t s : {R::bottom, R::top}) detach_servo(sim, v, s);
+
+  const double gap0 = wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom);
+  const double thickness = double(sim.particles.thickness);
+  const std::size_t t0 = sim.cracks.count(failure_mode::tension), s0 = sim.cracks.count(failure_mode::shear);
+  constexpr double pi = 3.14159265358979323846;
+  auto sample = [&](std::uint64_t k) {
+    test_sample s;
+    s.step = k;
+    s.axial_strain = (gap0 - (wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom))) / out.diameter;
+    s.force = platen_force(sim, v);
+    s.axial_stress = 2.0 * s.force / (pi * out.diameter * thickness);  // MODEL.md §7 (ISRM) T = 2F/(pi D t)
+    s.cracks_tension = sim.cracks.count(failure_mode::tension) - t0;
+    s.cracks_shear = sim.cracks.count(failure_mode::shear) - s0;
+    return s;
+  };
+  out.history.add(sample(0));
+  std::uint64_t k = 0;
+  while (k < p.stop.max_steps) {
+    const double dt = double(sim.dt > 0 ? sim.dt : 1);
+    const double vel = 0.5 * out.diameter * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt;  // each end moves half
+    sim.walls[v.wall[R::top]].velocity = vec_t(0, -vel);
+    sim.walls[v.wall[R::bottom]].velocity = vec_t(0, vel);
+    sim.step();
+    ++k;
+    if (k % p.stop.record_interval != 0) continue;
+    out.history.add(sample(k));
+    if (out.history.dropped(p.stop)) {
+      out.reason = stop_reason::post_peak_drop;
+      break;
+    }
+    if (out.history.samples.back().axial_strain >= p.stop.max_strain) {
+      out.reason = stop_reason::strain_cap;
+      break;
+    }
+  }
+  for (std::size_t s : {R::bottom, R::top}) sim.walls[v.wall[s]].velocity.setZero();
+  out.steps = k;
+  out.peak_force = out.history.samples[out.history.peak_index].force;
+  out.tensile_strength = out.history.peak_axial_stress();
+  return out;
+}
+
+}  // namespace hfdem::experiment

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+/// \file The record of a laboratory-test twin and its stopping rule (MODEL.md §7): one sample
+/// per recording interval (step, axial and lateral strain, axial and lateral stress, crack
+/// counts by mode), the running peak, and the decision to stop once the stress has fallen to
+/// a set fraction of the peak after it (or the strain or step cap was reached). Sign
+/// convention of the compression tests (uniaxial, biaxial, Brazilian): stresses and strains
+/// compression +, lateral strain negative when the specimen widens; the direct tension test
+/// records tension + (see direct_tension.hpp).
+#pragma once
+#include <hfdem/core/error.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace hfdem::experiment {
+
+/// One recorded state of a test.
+struct test_sample {
+  std::uint64_t step = 0;        ///< cycles since the loading started [-]
+  double axial_strain = 0;       ///< epsilon_1 since the loading started [-]
+  double lateral_strain = 0;     ///< epsilon_2 since the loading started, widening - [-]
+  double axial_stress = 0;       ///< sigma_1 (Brazilian: 2F/(pi D t); tension test: F/(W t)) [Pa]
+  double lateral_stress = 0;     ///< sigma_3 measured on the lateral walls (0 without walls) [Pa]
+  double force = 0;              ///< mean loading force (platens or grips) [N]
+  std::size_t cracks_tension = 0;  ///< bonds broken in tension since the loading started [-]
+  std::size_t cracks_shear = 0;    ///< bonds broken in shear since the loading started [-]
+};
+
+/// Why a test stopped.
+enum class stop_reason { post_peak_drop, strain_cap, step_cap };  // post_peak_drop includes post_peak_strain
+
+inline const char* to_string(stop_reason r) {
+  switch (r) {
+    case stop_reason::post_peak_drop: return "post_peak_drop";
+    case stop_reason::strain_cap: return "strain_cap";
+    case stop_reason::step_cap: return "step_cap";
+  }
+  return "?";
+}
+
+/// When a test stops and how often it records (MODEL.md §7: "stop when sigma_1 drops below a
+/// fraction (e.g. 0.7-0.8) of the peak").
+struct stop_params {
+  /// Stop when the loading stress (sigma_1 - sigma_3 in a confined test) has fallen below this
+  /// fraction of its peak after the peak [-] in (0, 1).
+  double post_peak_fraction = 0.8;
+  /// The drop counts only once the peak (of sigma_1 - sigma_3) exceeds this stress [Pa], >= 0
+  /// (ignores seating noise; the confined tests raise it to at least sigma_3).
+  double min_peak = 1e6;
+  /// Also stop once the strain exceeds (1 + this) x the strain at the peak without a new peak
+  /// [-], > 0 (a confined specimen may soften slowly; only its peak is needed); inf disables.
+  double post_peak_strain = std::numeric_limits<double>::infinity();
+  double max_strain = 0.05;            ///< strain cap [-], > 0
+  std::uint64_t max_steps = 400000;    ///< cycle cap of the loading stage [-], >= 1
+  std::uint64_t record_interval = 10;  ///< cycles between samples [-], >= 1
+
+  void validate() const {
+    require_open("post_peak_fraction", post_peak_fraction, 0, 1);
+    require_non_negative("min_peak", min_peak);
+    if (!(post_peak_strain > 0)) throw_invalid("post_peak_strain", post_peak_strain, "(0, inf]");
+    require_positive("max_strain", max_strain);
+    if (max_steps < 1) throw_invalid("max_steps", double(max_steps), "[1, inf)");
+    if (record_interval < 1) throw_invalid("record_interval", double(record_interval), "[1, inf)");
+  }
+};
+
+/// The samples of one test, the running peak and the stopping rule.
+struct test_history {
+  std::vector<test_sample> samples;
+  double peak = 0;              ///< largest loading stress so far (sigma_1 - reference) [Pa]
+  std::size_t peak_index = 0;   ///< sample of the peak
+  double reference = 0;         ///< subtracted from sigma_1 for the peak test (confinement sigma_3) [Pa]
+
+  /// Appends a sample and updates the peak of sigma_1 - reference.
+  void add(const test_sample& s) {
+    samples.push_back(s);
+    const double d = s.axial_stress - reference;
+    if (samples.size() == 1 || d > peak) {
+      peak = d;
+      peak_index = samples.size() - 1;
+    }
+  }
+  /// Peak of sigma_1 itself [Pa].
+  double peak_axial_stress() const { return samples.empty() ? 0.0 : samples[peak_index].axial_stress; }
+  /// True once the loading stress fell below fraction x peak after a peak above min_peak.
+  bool dropped(const stop_params& p) const {
+    if (samples.empty() || !(peak > p.min_peak)) return false;
+    if (samples.back().axial_stress - reference < p.post_peak_fraction * peak) return true;
+    const double e_peak = samples[peak_index].axial_strain;
+    return e_peak > 0 && samples.back().axial_strain > (1.0 + p.post_peak_strain) * e_peak;
+  }
+  /// Column extractors (for analysis::elastic_moduli and CSV output).
+  std::vector<double> axial_strain() const { return column(&test_sample::axial_strain); }
+  std::vector<double> lateral_strain() const { return column(&test_sample::lateral_strain); }
+  std::vector<double> axial_stress() const { return column(&test_sample::axial_stress); }
+
+ private:
+  std::vector<double> column(double test_sample::*m) const {
+    std::vector<double> out;
+    out.reserve(samples.size());
+    for (const auto& s : samples) out.push_back(s.*m);
+    return out;
+  }
+};
+
+/// Smooth start of a platen or grip: speed factor 0.5 (1 - cos(pi k / n)) for k < n, then 1
+/// (MODEL.md §5: "prescribed velocity ramped up smoothly").
+inline double ramp_factor(std::uint64_t k, std::uint64_t n) {
+  if (n == 0 || k >= n) return 1.0;
+  constexpr double pi = 3.14159265358979323846;
+  return 0.5 * (1.0 - std::cos(pi * double(k) / double(n)));
+}
+
+/// Loading speed of a test, as strain per cycle (density-scaled runs, MODEL.md §1.5: dt = 1,
+/// so time has no meaning and the rate is set per cycle).
+struct loading_params {
+  /// Axial strain increment per cycle once the ramp is over [-/cycle] in (0, 1e-3]
+  /// (each platen moves half of it times the specimen length).
+  double strain_rate = 5e-6;
+  std::uint64_t ramp_steps = 500;  ///< cycles of the half-cosine speed ramp [-], >= 0
+  /// The rate is this many times strain_rate until the first bond breaks during loading [-],
+  /// >= 1 (1: one constant rate). The crack-free branch is linear elastic and rate-insensitive;
+  /// the peak is reached at strain_rate. A rate check halves both.
+  double elastic_speedup = 1.0;
+
+  /// Rate for this cycle: ramp x (elastic_speedup before the first crack) x strain_rate.
+  double rate(std::uint64_t k, bool cracked) const {
+    return ramp_factor(k, ramp_steps) * (cracked ? 1.0 : elastic_speedup) * strain_rate;
+  }
+  void validate() const {
+    require_open("strain_rate", strain_rate, 0, 1e-3 + 1e-15);
+    require_at_least("elastic_speedup", elastic_speedup, 1.0);
+  }
+};
+
+}  // namespace hfdem::experiment

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+/// \file Numerical twin of the uniaxial (UCS) and biaxial (confined) compression tests
+/// (MODEL.md §7, SPEC.md §2) on a specimen made by specimen::generate. The bottom and top
+/// walls of the vessel become platens closing at a constant axial strain rate per cycle (each
+/// moves half of it, the speed ramped up smoothly; density-scaled quasi-static cycling,
+/// MODEL.md §1.5); the lateral walls are servo-held at sigma_3 (biaxial) or parked out of
+/// reach (UCS, sigma_3 = 0). Measured: sigma_1 = mean platen force / (current width x t),
+/// epsilon_1 = -dH/H_0 from the platen positions, epsilon_2 = -dW/W_0 from the lateral walls
+/// (biaxial) or from gauge discs, the discs that touched the lateral walls when they were
+/// removed (UCS). Stops after the peak at a set drop of sigma_1 - sigma_3 (stop_params).
+#pragma once
+#include <hfdem/core/crack_log.hpp>
+#include <hfdem/core/error.hpp>
+#include <hfdem/experiment/history.hpp>
+#include <hfdem/experiment/rig.hpp>
+#include <hfdem/model/simulation.hpp>
+#include <hfdem/specimen/genesis.hpp>
+#include <hfdem/specimen/vessel.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace hfdem::experiment {
+
+/// Settings of a UCS / biaxial test. Stresses [Pa] compression +.
+struct uniaxial_params {
+  double confinement = 0;    ///< sigma_3 [Pa], >= 0; 0: UCS (lateral walls removed)
+  loading_params loading{};  ///< platen strain rate per cycle and its ramp
+  stop_params stop{};        ///< post-peak drop, strain and cycle caps, recording interval
+  /// Servo speed cap of the lateral walls while loading: wall travel per cycle / R_min [-], > 0.
+  double lateral_travel = 2e-3;
+  /// Cycle cap of the release (UCS: lateral walls removed) before loading [-], >= 0.
+  std::uint64_t release_cycles = 3000;
+  /// Equilibrium settings (tolerances, cycle caps, servo speed cap, R_min) of the confinement
+  /// and release stages; r_min must be the specimen's smallest radius.
+  specimen::genesis_params equilibrium{};
+
+  void validate() const {
+    require_non_negative("confinement", confinement);
+    loading.validate();
+    stop.validate();
+    require_positive("lateral_travel", lateral_travel);
+    equilibrium.validate();
+  }
+};
+
+/// Outcome of a UCS / biaxial test.
+struct uniaxial_result {
+  test_history history;          ///< stress–strain record from the start of loading
+  stop_reason reason = stop_reason::step_cap;
+  double confinement = 0;        ///< requested sigma_3 [Pa]
+  double peak_stress = 0;        ///< peak sigma_1 [Pa] (UCS when sigma_3 = 0)
+  double initial_height = 0;     ///< H_0 at the start of loading [m]
+  double initial_width = 0;      ///< W_0 at the start of loading [m]
+  std::size_t cracks_before = 0; ///< bonds broken before loading (confinement, release) [-]
+  specimen::stage_report preparation{};  ///< the confinement (biaxial) or release (UCS) stage
+  std::uint64_t steps = 0;       ///< loading cycles
+};
+
+/// \brief Runs a UCS (confinement 0) or biaxial test on the specimen in `vessel` (from
+/// specimen::generate: servos active at sigma_0). The simulation is consumed: afterwards the
+/// platen servos are detached (rig.hpp detach_servo).
+template <class M>
+uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vessel& v, const uniaxial_params& p) {
+  static_assert(std::is_same_v<typename M::dimension, dim2>, "run_uniaxial: 2D only");
+  using R = specimen::rectangle_vessel;
+  using vec_t = vec<dim2, typename M::scalar>;
+  p.validate();
+  uniaxial_result out;
+  out.confinement = p.confinement;
+  const bool ucs = !(p.confinement > 0);
+  const double r_min = p.equilibrium.r_min;
+  std::vector<std::uint32_t> gauge_left, gauge_right;
+  double w_release = 0;
+
+  if (ucs) {
+    // Gauge discs: those touching the lateral walls now (MODEL.md §7 "gauge discs when no walls").
+    for (std::size_t c = 0; c < sim.wall_contacts.size(); ++c) {
+      if (!(sim.wall_contacts.fn[c] > 0)) continue;
+      const auto [w, i] = sim.wall_contacts.pair[c];
+      if (w == v.wall[R::left]) gauge_left.push_back(i);
+      if (w == v.wall[R::right]) gauge_right.push_back(i);
+    }
+    if (gauge_left.empty() || gauge_right.empty())
+      throw_invalid("discs touching the lateral walls (UCS gauges)", double(std::min(gauge_left.size(), gauge_right.size())),
+                    "[1, inf)");
+    w_release = specimen::box_of(sim, v).width();
+    specimen::freeze_vessel(sim, v);
+    const double far = 0.5 * specimen::box_of(sim, v).width();
+    park_wall(sim, v, R::left, far);
+    park_wall(sim, v, R::right, far);
+    out.preparation = relax(sim, v, p.equilibrium, p.release_cycles);
+  } else {
+    out.preparation = specimen::install_confinement(sim, v, p.confinement, p.confinement, p.equilibrium);
+  }
+  out.cracks_before = sim.cracks.size();
+
+  auto mean_x = [&](const std::vector<std::uint32_t>& ids) {
+    double s = 0;
+    for (auto i : ids) s += double(sim.particles.position[i].x());
+    return s / double(ids.size());
+  };
+  auto width_now = [&] {
+    return ucs ? mean_x(gauge_right) - mean_x(gauge_left) : wall_x(sim, v, R::right) - wall_x(sim, v, R::left);
+  };
+  const double h0 = wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom);
+  const double w0 = ucs ? w_release : width_now();  // UCS: the vessel width at release
+  const double gauge0 = width_now();
+  out.initial_height = h0;
+  out.initial_width = w0;
+  for (std::size_t s : {R::bottom, R::top}) detach_servo(sim, v, s);
+  if (!ucs) {
+    for (std::size_t s : {R::left, R::right}) {
+      auto& sv = sim.servos[v.servo[s]];
+      sv.active = true;
+      sv.p.target_stress = p.confinement;
+      sv.p.max_velocity = p.lateral_travel * r_min / double(sim.dt > 0 ? sim.dt : 1);
+    }
+  }
+  out.history.reference = p.confinement;
+  // The deviator starts near 0 in a confined test: its noise must not count as a peak.
+  stop_params stop = p.stop;
+  stop.min_peak = std::max(stop.min_peak, p.confinement);
+  const std::size_t t0 = sim.cracks.count(failure_mode::tension), s0 = sim.cracks.count(failure_mode::shear);
+  const double thickness = double(sim.particles.thickness);
+
+  auto sample = [&](std::uint64_t k) {
+    test_sample s;
+    s.step = k;
+    const double h = wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom);
+    s.axial_strain = (h0 - h) / h0;  // MODEL.md §7 epsilon_1 = dH/H_0 (shortening +)
+    const double wn = width_now();
+    s.lateral_strain = -(wn - gauge0) / w0;  // MODEL.md §7 epsilon_2 = dW/W_0 (widening -)
+    const double width = w0 + (wn - gauge0);
+    s.force = platen_force(sim, v);
+    s.axial_stress = s.force / (width * thickness);  // MODEL.md §7 sigma_1 = mean platen stress
+    if (!ucs)
+      s.lateral_stress = 0.5 * (double(sim.walls[v.wall[R::left]].normal_force) +
+                                double(sim.walls[v.wall[R::right]].normal_force)) / (h * thickness);
+    s.cracks_tension = sim.cracks.count(failure_mode::tension) - t0;
+    s.cracks_shear = sim.cracks.count(failure_mode::shear) - s0;
+    return s;
+  };
+  out.history.add(sample(0));
+  std::uint64_t k = 0;
+  out.reason = stop_reason::step_cap;
+  while (k < stop.max_steps) {
+    const double dt = double(sim.dt > 0 ? sim.dt : 1);
+    const double vel = 0.5 * h0 * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt;  // each end moves half
+    sim.walls[v.wall[R::top]].velocity = vec_t(0, -vel);
+    sim.walls[v.wall[R::bottom]].velocity = vec_t(0, vel);
+    sim.step();
+    ++k;
+    if (k % stop.record_interval != 0) continue;
+    out.history.add(sample(k));
+    if (out.history.dropped(stop)) {
+      out.reason = stop_reason::post_peak_drop;
+      break;
+    }
+    if (out.history.samples.back().axial_strain >= stop.max_strain) {
+      out.reason = stop_reason::strain_cap;
+      break;
+    }
+  }
+  for (std::size_t s : {R::bottom, R::top}) sim.walls[v.wall[s]].velocity.setZero();
+  out.steps = k;
+  out.peak_stress = out.history.peak_axial_stress();
+  return out;
+}
+
+}  // namespace hfdem::experiment
