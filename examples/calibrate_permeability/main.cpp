@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+// calibrate_permeability (issue 4 item 7; MODEL.md §8.9): find the aperture parameters (w0, F0,
+// m_w of the residual-closure law, MODEL.md §8.3) that give a bonded, confined specimen the
+// target permeability, measured by a simulated steady-state permeameter
+// (experiment/permeameter.hpp: left reservoir at P, right at 0, top and bottom sealed, Darcy).
+//
+//   build/examples/calibrate_permeability --material mortar --target-md 0.02 --out DIR
+//       [--side m] [--rmin m | --resolution coarse|spec] [--sigma-x Pa] [--sigma-y Pa] [--seed N]
+//
+// Defaults follow the SPEC R3 sample made of the material (mortar: 10 cm, 13.79 / 6.89 MPa;
+// sandstone1: 10 cm, 13.79 / 6.89 MPa; sandstone2: 5 cm, 6.89 / 3.45 MPa) at the coarse
+// resolution. Writes DIR/aperture.toml (read by hydraulic_fracture --aperture) and
+// DIR/summary.json (the search history).
+#include <CLI/CLI.hpp>
+
+#include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem/experiment/permeameter.hpp>
+#include <hfdem/io/atomic_file.hpp>
+#include <hfdem/io/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+using namespace hfdem;
+namespace ex = hfdem::experiment;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Calibrate the pipe apertures to a target permeability (MODEL.md §8.9)"};
+  std::string material = "mortar", out, resolution = "coarse";
+  double target_md = 0, side = 0, rmin = 0, sx = -1, sy = -1, tol = 0.01;
+  std::uint64_t seed = 1;
+  app.add_option("--material", material, "sandstone1, sandstone2, mortar (any SPEC §2 material)");
+  app.add_option("--target-md", target_md, "target permeability [md] (default: the material's SPEC R3 value)");
+  app.add_option("--out", out, "output directory")->required();
+  app.add_option("--side", side, "square specimen side [m]");
+  app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
+  app.add_option("--resolution", resolution, "coarse | spec");
+  app.add_option("--sigma-x", sx, "confinement of the left/right walls [Pa]");
+  app.add_option("--sigma-y", sy, "confinement of the bottom/top walls [Pa]");
+  app.add_option("--tolerance", tol, "relative permeability tolerance");
+  app.add_option("--seed", seed, "packing seed");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto& mat = specimen::material_by_name(material);
+    // the first SPEC R3 sample of this material sets the defaults
+    const ex::hf_sample* smp = nullptr;
+    for (const auto& s : ex::hf_samples)
+      if (s.material == mat.name) {
+        smp = &s;
+        break;
+      }
+    if (side <= 0) side = smp ? smp->side : 0.05;
+    if (target_md <= 0) {
+      if (!smp) throw invalid_parameter("hfdem: parameter 'target-md' is required for " + std::string(mat.name));
+      target_md = smp->permeability_md;
+    }
+    if (sx < 0) sx = smp ? smp->sigma_H : 1e6;
+    if (sy < 0) sy = smp ? smp->sigma_h : 1e6;
+    if (rmin <= 0) rmin = ex::hf_r_min(ex::hf_resolution_by_name(resolution), side);
+    std::filesystem::create_directories(out);
+    const auto t0 = std::chrono::steady_clock::now();
+    ex::hf_simulation sim;
+    ex::hf_specimen_report srep;
+    const auto g = ex::hf_genesis_params(side, rmin, seed);
+    const auto v = ex::build_hf_specimen(sim, mat, g, sx, sy, srep, [](const auto&) {});
+    const double t_spec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto box = specimen::box_of(sim, v);
+    ex::aperture_calibration_params cp{.target_permeability = target_md * ex::millidarcy, .tolerance = tol};
+    const auto cal = ex::calibrate_aperture(sim, box.x0, box.x1, box.y0, box.y1, cp);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    {
+      char buf[2048];
+      std::snprintf(buf, sizeof buf,
+                    "# hfdem aperture calibration (calibrate_permeability, MODEL.md §8.9)\n"
+                    "material = \"%s\"\n"
+                    "target_md = %.9g\n"
+                    "measured_md = %.9g\n"
+                    "r_min = %.9g\n"
+                    "side = %.9g\n"
+                    "sigma_x = %.9g\n"
+                    "sigma_y = %.9g\n"
+                    "seed = %llu\n"
+                    "\n[aperture]\n"
+                    "residual_aperture = %.12g  # w0 [m]\n"
+                    "half_closure_force = %.12g  # F0 [N]\n"
+                    "tension_multiplier = %.12g  # m_w [-]\n",
+                    std::string(mat.name).c_str(), target_md, cal.permeability / ex::millidarcy, rmin, side, sx, sy,
+                    (unsigned long long)seed, cal.law.residual_aperture, cal.law.half_closure_force,
+                    cal.law.tension_multiplier);
+      io::write_file_atomic(out + "/aperture.toml", std::string(buf));
+    }
+    io::json_value j = io::json_value::object();
+    j["material"] = std::string(mat.name);
+    j["target_md"] = target_md;
+    j["measured_md"] = cal.permeability / ex::millidarcy;
+    j["relative_error"] = cal.relative_error;
+    j["converged"] = cal.converged;
+    j["residual_aperture_m"] = cal.law.residual_aperture;
+    j["half_closure_force_N"] = cal.law.half_closure_force;
+    j["tension_multiplier"] = cal.law.tension_multiplier;
+    j["first_guess_m"] = cal.runs.front().residual_aperture;
+    auto runs = io::json_value::array();
+    for (const auto& r : cal.runs) {
+      io::json_value o = io::json_value::object();
+      o["residual_aperture_m"] = r.residual_aperture;
+      o["permeability_md"] = r.permeability / ex::millidarcy;
+      runs.push_back(o);
+    }
+    j["runs"] = runs;
+    j["permeameter_runs"] = double(cal.runs.size());
+    j["side_m"] = side;
+    j["r_min_m"] = rmin;
+    j["particles"] = double(sim.particles.size());
+    j["domains"] = double(cal.last.domains);
+    j["pipes"] = double(cal.last.pipes);
+    j["sigma_x_MPa"] = srep.sigma_x / 1e6;
+    j["sigma_y_MPa"] = srep.sigma_y / 1e6;
+    j["mean_aperture_m"] = cal.last.mean_aperture;
+    j["wall_time_specimen_s"] = t_spec;
+    j["wall_time_s"] = wall;
+    io::write_json_atomic(out + "/summary.json", j);
+    std::printf("%s: k target %.4g md, measured %.4g md after %zu permeameter runs; w0 = %.4g m, F0 = %.4g N, "
+                "m_w = %.2g (%zu discs, %.1f s)\n",
+                std::string(mat.name).c_str(), target_md, cal.permeability / ex::millidarcy, cal.runs.size(),
+                cal.law.residual_aperture, cal.law.half_closure_force, cal.law.tension_multiplier,
+                sim.particles.size(), wall);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "calibrate_permeability: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,366 @@
+// SPDX-License-Identifier: MIT
+// hydraulic_fracture (SPEC.md §4, R3; issue 6 item 5): one SPEC sample, from genesis to the
+// fracture reaching the boundary (experiment/hydraulic_fracture.hpp), and its measurements
+// (analysis/pressure_events.hpp, analysis/fracture_metrics.hpp, analysis/breakdown_criteria.hpp).
+//
+//   build/examples/hydraulic_fracture --sample mortar --out DIR [--resolution coarse|spec]
+//       [--aperture DIR/aperture.toml] [--fluid-bulk-modulus Pa] [--mech-steps N] [--seed N]
+//       [--tensile-strength Pa] [--quiet]
+//
+// Writes DIR/summary.json, DIR/pressure_time.csv (+ pressure.csv for the picture insets),
+// DIR/pressure_time.png (initiation and breakdown marked), DIR/frames/{initiation,breakdown,end}/
+// (particles.csv, cracks.csv, domains.csv, pressure.csv, specimen.png: cracks red, pressure
+// circles) and the VTK series DIR/vtk/*.pvd.
+#include <CLI/CLI.hpp>
+#include <toml++/toml.h>
+
+#include <hfdem/analysis/breakdown_criteria.hpp>
+#include <hfdem/analysis/fracture_metrics.hpp>
+#include <hfdem/analysis/pressure_events.hpp>
+#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem/io/csv.hpp>
+#include <hfdem/io/json.hpp>
+#include <hfdem/io/pictures.hpp>
+#include <hfdem/io/simulation_output.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace hfdem;
+namespace ex = hfdem::experiment;
+namespace an = hfdem::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double rad2deg = 180.0 / 3.14159265358979323846;
+
+/// A picture set kept in memory (particles, cracks so far, domain pressures, pressure so far).
+struct frame {
+  double time = 0, pressure = 0;
+  std::vector<double> x, y, r;
+  std::size_t cracks = 0;
+  std::vector<double> dx, dy, dp;
+  bool set = false;
+};
+
+frame capture(const ex::hydraulic_fracture& hf) {
+  frame f;
+  const auto& s = hf.sim();
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    f.x.push_back(s.particles.position[i].x());
+    f.y.push_back(s.particles.position[i].y());
+    f.r.push_back(s.particles.radius[i]);
+  }
+  f.cracks = s.cracks.events.size();
+  const auto& net = hf.flow().network();
+  const auto xs = std::span<const vec<dim2, double>>(s.particles.position);
+  for (std::size_t d = 0; d < net.num_domains(); ++d) {
+    const auto c = net.centroid(d, xs);
+    f.dx.push_back(c.x());
+    f.dy.push_back(c.y());
+    f.dp.push_back(hf.flow().state().pressure[d]);
+  }
+  f.time = hf.flow().flow_time();
+  f.set = true;
+  return f;
+}
+
+void write_frame(const frame& f, const ex::hydraulic_fracture& hf, const fs::path& dir, const std::string& title,
+                 double pmax_mpa, double tmax, bool quiet) {
+  fs::create_directories(dir);
+  {
+    io::csv_writer w((dir / "particles.csv").string(), {"x_m", "y_m", "radius_m"});
+    for (std::size_t i = 0; i < f.x.size(); ++i) w.row(f.x[i], f.y[i], f.r[i]);
+  }
+  {
+    io::csv_writer w((dir / "cracks.csv").string(), {"time_s", "x_m", "y_m", "mode", "x1_m", "y1_m", "x2_m", "y2_m"});
+    const auto& ev = hf.sim().cracks.events;
+    for (std::size_t k = 0; k < f.cracks && k < ev.size(); ++k) {
+      const auto& e = ev[k];
+      const double nx = e.normal[0], ny = e.normal[1], h = 0.5 * e.size, x = e.position[0], y = e.position[1];
+      w.row(double(e.time), x, y, e.mode == failure_mode::shear ? 1.0 : 0.0, x - ny * h, y + nx * h, x + ny * h,
+            y - nx * h);
+    }
+  }
+  {
+    io::csv_writer w((dir / "domains.csv").string(), {"x_m", "y_m", "pressure_Pa"});
+    for (std::size_t d = 0; d < f.dx.size(); ++d) w.row(f.dx[d], f.dy[d], f.dp[d]);
+  }
+  {
+    io::csv_writer w((dir / "pressure.csv").string(), {"time_s", "wellbore_pressure_MPa"});
+    w.row(0.0, 0.0);
+    for (const auto& r : hf.records())
+      if (r.time <= f.time * (1 + 1e-12)) w.row(r.time, r.pressure / 1e6);
+  }
+  {
+    io::csv_writer w((dir / "joints.csv").string(), {"x1_m", "y1_m", "x2_m", "y2_m"});
+    const auto& s = hf.sim();
+    for (std::size_t c = 0; c < s.joints.size(); ++c) {
+      const auto [i, j] = s.joints.pair[c];
+      const auto k = s.pair_kinematics(i, j, 0);
+      const auto& nj = s.joint_sets[s.joint_set_of[c]].joint_normal;
+      const double tx = -nj[1], ty = nj[0], h = std::min(s.particles.radius[i], s.particles.radius[j]);
+      w.row(k.point[0] - tx * h, k.point[1] - ty * h, k.point[0] + tx * h, k.point[1] + ty * h);
+    }
+  }
+  char pm[32], tm[32];
+  std::snprintf(pm, sizeof pm, "%.4g", pmax_mpa);
+  std::snprintf(tm, sizeof tm, "%.6g", tmax);
+  io::make_picture({"specimen", "--particles", (dir / "particles.csv").string(), "--cracks",
+                    (dir / "cracks.csv").string(), "--joints", (dir / "joints.csv").string(), "--domains",
+                    (dir / "domains.csv").string(), "--pressure", (dir / "pressure.csv").string(), "--title", title,
+                    "--pmax-MPa", pm, "--tmax-s", tm, "--out", (dir / "specimen.png").string()},
+                   {.quiet = quiet});
+}
+
+flow::residual_closure::params read_aperture(const std::string& path) {
+  const auto tbl = toml::parse_file(path);
+  const auto* a = tbl["aperture"].as_table();
+  if (!a) throw invalid_parameter("hfdem: parameter 'aperture' file '" + path + "' has no [aperture] table");
+  flow::residual_closure::params p{};
+  p.residual_aperture = (*a)["residual_aperture"].value_or(0.0);
+  p.half_closure_force = (*a)["half_closure_force"].value_or(0.0);
+  p.tension_multiplier = (*a)["tension_multiplier"].value_or(1.0);
+  p.validate();
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
+  std::string sample = "mortar", out, resolution = "coarse", aperture_file;
+  double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
+  std::uint64_t seed = 1, mech = 20, vtk_every = 25;
+  double pstep = 0.1e6, ufr = 1e-2, omega = 0.5;
+  bool quiet = false, dry = false;
+  app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
+  app.add_option("--out", out, "output directory")->required();
+  app.add_option("--resolution", resolution, "coarse (default) or spec (R_min 0.3 mm)");
+  app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
+  app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
+  app.add_option("--fluid-bulk-modulus", kf, "K_f [Pa] (SPEC: 1e9)");
+  app.add_option("--rate", rate, "injection rate [m^3/s] (SPEC: 1.6667e-9 = 0.1 cc/min)");
+  app.add_option("--tensile-strength", tensile, "T for the classical criteria [Pa] (default: the material's)");
+  app.add_option("--mech-steps", mech, "minimum mechanical steps per flow step");
+  app.add_option("--ufr", ufr, "network force ratio that ends the mechanical sub-steps");
+  app.add_option("--relaxation", omega, "omega of the relaxed pressure forces, (0, 1]");
+  app.add_option("--pressure-step", pstep, "target wellbore pressure change per flow step [Pa]");
+  app.add_option("--vtk-every", vtk_every, "VTK snapshot every N flow steps (0: none)");
+  app.add_option("--seed", seed, "packing seed");
+  app.add_flag("--dry-pores", dry, "dry domains are P = 0 sinks until filled (default: saturated at P = 0)");
+  app.add_flag("--quiet,-q", quiet, "no progress output");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    ex::hf_params p{.sample = ex::hf_sample_by_name(sample), .seed = seed};
+    p.r_min = rmin > 0 ? rmin : ex::hf_r_min(ex::hf_resolution_by_name(resolution), p.sample.side);
+    p.fluid_bulk_modulus = kf;
+    p.injection_rate = rate;
+    p.mech_steps = mech;
+    p.max_mech_steps = std::max<std::uint64_t>(p.max_mech_steps, 100 * mech);
+    p.ufr_tolerance = ufr;
+    p.pressure_step = pstep;
+    p.force_relaxation = omega;
+    p.dry_pores = dry;
+    if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
+    ex::hydraulic_fracture hf(p);
+    fs::create_directories(out);
+    hf.build();
+    const double t_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!quiet)
+      std::fprintf(stderr, "%s: %zu discs, %zu domains, wellbore V = %.4g m^3 (%zu discs on its wall, %zu carved), "
+                   "w0 = %.4g m, F0 = %.4g N, built in %.1f s\n", sample.c_str(),
+                   hf.sim().particles.size(), hf.flow().network().num_domains(),
+                   hf.flow().network().volume(hf.flow().wellbore()),
+                   hf.flow().network().domain_cycle(hf.flow().wellbore()).size(),
+                   hf.wellbore_report().removed_inside + hf.wellbore_report().removed_loose,
+                   hf.aperture_law().matrix.residual_aperture, hf.aperture_law().matrix.half_closure_force, t_build);
+
+    // ---- injection with the per-step record, frames and VTK series
+    fs::create_directories(fs::path(out) / "vtk");
+    io::vtk_series vtk(fs::path(out) / "vtk");
+    io::csv_writer csv(out + "/pressure_time.csv",
+                       {"time_s", "wellbore_pressure_MPa", "dt_s", "cracks", "cracks_tensile", "cracks_shear",
+                        "wellbore_cracks", "mech_steps", "force_ratio", "sigma_x_MPa", "sigma_y_MPa", "injected_m3",
+                        "wellbore_storage_m3", "wellbore_outflow_m3", "boundary_outflow_m3", "tip0_m", "tip1_m",
+                        "front0_m", "front1_m", "max_dV_over_V"});
+    frame f_init, f_peak;
+    double pmax = 0;
+    std::size_t n = 0;
+    vtk.write(hf.sim(), 0.0);
+    hf.inject([&](const ex::hydraulic_fracture& h, const ex::hf_record& r) {
+      csv.row(std::vector<double>{r.time, r.pressure / 1e6, r.dt, double(r.cracks), double(r.tensile),
+                                  double(r.shear), double(r.wellbore_cracks), double(r.mech_steps), r.ufr,
+                                  r.sigma_x / 1e6, r.sigma_y / 1e6, r.injected, r.wellbore_storage,
+                                  r.wellbore_outflow, r.boundary_outflow, r.tip[0], r.tip[1], r.front[0], r.front[1],
+                                  r.max_volume_change});
+      if (!f_init.set && r.wellbore_cracks > 0) f_init = capture(h);
+      if (r.pressure > pmax) {
+        pmax = r.pressure;
+        f_peak = capture(h);
+      }
+      ++n;
+      if (vtk_every > 0 && n % vtk_every == 0) vtk.write(h.sim(), r.time);
+      if (!quiet && n % 50 == 0)
+        std::fprintf(stderr, "  step %zu  t = %.4g s  P = %.4g MPa  cracks %zu  mech %llu  ufr %.2g\n", n, r.time,
+                     r.pressure / 1e6, r.cracks, (unsigned long long)r.mech_steps, r.ufr);
+    });
+    vtk.write(hf.sim(), hf.flow().flow_time());
+    csv.close();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double t_inject = wall - t_build;
+
+    // ---- measurements (from the recorded series only)
+    const auto& rec = hf.records();
+    std::vector<double> t{0.0}, P{0.0};
+    for (const auto& r : rec) {
+      t.push_back(r.time);
+      P.push_back(r.pressure);
+    }
+    const auto ev = an::find_pressure_events(t, P, {});
+    double t_first = std::nan(""), p_first = std::nan("");
+    for (const auto& e : hf.sim().cracks.events)
+      if (hf.on_wellbore(e.particle_a, e.particle_b)) {
+        t_first = double(e.time);
+        p_first = an::pressure_at_time(t, P, t_first);
+        break;
+      }
+    const auto pts = hf.crack_points();
+    const auto geo = an::fracture_wings(pts, hf.centre());
+    std::vector<double> ct;
+    for (const auto& e : hf.sim().cracks.events) ct.push_back(double(e.time));
+    const auto length = an::fracture_length_history(pts, ct, hf.centre(), geo.axis, hf.wellbore_radius(), t);
+    // fluid lag: at the last record before the fracture reached the boundary (or the end)
+    const ex::hf_record* lag_rec = &rec.back();
+    for (const auto& r : rec)
+      if (hf.reached_time() < 0 || r.time <= hf.reached_time()) lag_rec = &r;
+    std::array<double, 2> lag{};
+    for (std::size_t k = 0; k < 2; ++k) lag[k] = lag_rec->tip[k] > 0 ? lag_rec->tip[k] - lag_rec->front[k] : 0.0;
+    // classical criteria (MODEL.md §10.2): T from the material (or given), eta with alpha = 1
+    const auto& mat = hf.material();
+    std::string t_source = "material target (SPEC §2)";
+    double T = mat.targets.tensile_strength.value;
+    if (tensile >= 0) {
+      T = tensile;
+      t_source = "--tensile-strength";
+    } else if (!std::isfinite(T)) {
+      T = mat.targets.ucs.value / 12.0;
+      t_source = "assumed UCS/12 (SPEC §2 gives no tensile strength)";
+    }
+    const an::breakdown_params bp{.sigma_H = p.sample.sigma_H, .sigma_h = p.sample.sigma_h, .tensile_strength = T};
+    const double eta = an::poroelastic_eta(1.0, mat.targets.poisson_ratio.value);
+    const double hw = an::hubbert_willis(bp), hfair = an::haimson_fairhurst(bp, eta);
+
+    io::json_value j = io::json_value::object();
+    j["sample"] = sample;
+    j["material"] = std::string(mat.name);
+    j["resolution"] = rmin > 0 ? std::string("custom") : resolution;
+    j["r_min_m"] = p.r_min;
+    j["seed"] = double(seed);
+    j["initiation_pressure_MPa"] = ev.initiation_pressure / 1e6;
+    j["initiation_time_s"] = ev.initiation_time;
+    j["initiation_before_breakdown"] = ev.initiation_before_breakdown;
+    j["first_wellbore_break_pressure_MPa"] = p_first / 1e6;
+    j["first_wellbore_break_time_s"] = t_first;
+    j["breakdown_pressure_MPa"] = ev.breakdown_pressure / 1e6;
+    j["breakdown_time_s"] = ev.breakdown_time;
+    j["stabilised_pressure_MPa"] = ev.stabilised ? io::json_value(ev.stabilised_pressure / 1e6) : io::json_value();
+    j["initial_slope_MPa_per_s"] = ev.initial_slope / 1e6;
+    j["cracks_tensile"] = double(hf.sim().cracks.count(failure_mode::tension));
+    j["cracks_shear"] = double(hf.sim().cracks.count(failure_mode::shear));
+    io::json_value az = io::json_value::object();
+    az["overall"] = an::angle_to_reference(geo.axis) * rad2deg;
+    az["wing0"] = geo.wing[0].cracks ? io::json_value(an::angle_to_reference(geo.wing[0].azimuth) * rad2deg) : io::json_value();
+    az["wing1"] = geo.wing[1].cracks ? io::json_value(an::angle_to_reference(geo.wing[1].azimuth) * rad2deg) : io::json_value();
+    az["wing0_direction"] = geo.wing[0].cracks ? io::json_value(geo.wing[0].azimuth * rad2deg) : io::json_value();
+    az["wing1_direction"] = geo.wing[1].cracks ? io::json_value(geo.wing[1].azimuth * rad2deg) : io::json_value();
+    az["wing0_cracks"] = double(geo.wing[0].cracks);
+    az["wing1_cracks"] = double(geo.wing[1].cracks);
+    j["fracture_azimuth_deg"] = az;
+    j["fluid_lag_mm"] = 0.5 * (lag[0] + lag[1]) * 1e3;
+    j["fluid_lag_wing_mm"] = io::json_value::array({lag[0] * 1e3, lag[1] * 1e3});
+    j["fluid_lag_time_s"] = lag_rec->time;
+    j["fracture_length_final_mm"] = length.empty() ? 0.0 : length.back() * 1e3;
+    j["reached_boundary"] = hf.reached_time() >= 0;
+    j["reached_boundary_time_s"] = hf.reached_time();
+    j["hubbert_willis_MPa"] = hw / 1e6;
+    j["haimson_fairhurst_MPa"] = hfair / 1e6;
+    j["tensile_strength_MPa"] = T / 1e6;
+    j["tensile_strength_source"] = t_source;
+    j["haimson_fairhurst_eta"] = eta;
+    j["sigma_H_MPa"] = p.sample.sigma_H / 1e6;
+    j["sigma_h_MPa"] = p.sample.sigma_h / 1e6;
+    j["notch"] = std::string(ex::notch_name(p.sample.notch));
+    j["notch_angle_deg"] = std::isfinite(hf.notch_angle_deg()) ? io::json_value(hf.notch_angle_deg()) : io::json_value();
+    j["notch_length_mm"] = hf.notch_length() * 1e3;
+    j["notch_contacts"] = double(hf.notch_report().contacts);
+    j["particles"] = double(hf.sim().particles.size());
+    j["domains"] = double(hf.flow().network().num_domains());
+    j["pipes"] = double(hf.flow().network().num_pipes());
+    j["residual_aperture_m"] = hf.aperture_law().matrix.residual_aperture;
+    j["half_closure_force_N"] = hf.aperture_law().matrix.half_closure_force;
+    j["tension_multiplier"] = hf.aperture_law().matrix.tension_multiplier;
+    j["aperture_source"] = aperture_file.empty() ? std::string("calibrated in place") : aperture_file;
+    if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / ex::millidarcy;
+    j["target_permeability_md"] = p.sample.permeability_md;
+    j["fluid_bulk_modulus_Pa"] = p.fluid_bulk_modulus;
+    j["viscosity_Pa_s"] = p.viscosity;
+    j["injection_rate_m3_per_s"] = p.injection_rate;
+    j["injection_rate_per_thickness_m2_per_s"] = p.injection_rate / p.sample.open_length;
+    j["wellbore_volume_m3"] = hf.flow().network().volume(hf.flow().wellbore());
+    j["schedule"] = std::string("quasi-static: density scaling, >= mech_steps damped steps per implicit flow step until force ratio < ufr");
+    j["mech_steps"] = double(p.mech_steps);
+    j["force_relaxation"] = p.force_relaxation;
+    j["dry_pores"] = p.dry_pores;
+    j["wet_domains_end"] = double(p.dry_pores ? hf.wet_domains() : hf.pressurised_points().size());
+    j["cycles_genesis"] = double(hf.specimen_report().genesis.cycles);
+    j["cycles_confinement"] = double(hf.specimen_report().confinement.cycles);
+    j["confinement_converged"] = hf.specimen_report().confinement.converged;
+    j["ufr_tolerance"] = p.ufr_tolerance;
+    j["pressure_step_MPa"] = p.pressure_step / 1e6;
+    j["flow_steps"] = double(rec.size());
+    std::uint64_t msum = 0;
+    for (const auto& r : rec) msum += r.mech_steps;
+    j["mechanical_steps"] = double(msum);
+    const auto& L = hf.flow().state().ledger;
+    j["mass_balance_relative_error"] = std::abs(L.imbalance()) / L.scale();
+    j["wellbore_balance_relative_error"] =
+        std::abs(rec.back().injected - rec.back().wellbore_storage - rec.back().wellbore_outflow) / rec.back().injected;
+    j["wall_time_build_s"] = t_build;
+    j["wall_time_injection_s"] = t_inject;
+    j["wall_time_s"] = wall;
+    io::write_json_atomic(out + "/summary.json", j);
+
+    // ---- pressure.csv for the insets, pictures
+    {
+      io::csv_writer w(out + "/pressure.csv", {"time_s", "wellbore_pressure_MPa", "fracture_length_m"});
+      for (std::size_t k = 0; k < t.size(); ++k) w.row(t[k], P[k] / 1e6, length[k]);
+    }
+    io::make_picture({"pressure-time", out + "/pressure_time.csv", "--summary", out + "/summary.json", "--out",
+                      out + "/pressure_time.png"},
+                     {.quiet = quiet});
+    const double pm = 1.1 * ev.breakdown_pressure / 1e6, tm = t.back();
+    frame f_end = capture(hf);
+    if (f_init.set) write_frame(f_init, hf, fs::path(out) / "frames" / "initiation", sample + " at initiation", pm, tm, quiet);
+    if (f_peak.set) write_frame(f_peak, hf, fs::path(out) / "frames" / "breakdown", sample + " at breakdown", pm, tm, quiet);
+    write_frame(f_end, hf, fs::path(out) / "frames" / "end", sample + " at the end", pm, tm, quiet);
+
+    std::printf("%s (%s, %zu discs): initiation %.3f MPa (first wellbore break %.3f MPa), breakdown %.3f MPa at %.4g s, "
+                "stabilised %.3f MPa, azimuth %.1f deg, cracks %zu T / %zu S, H-W %.2f MPa, H-F %.2f MPa, %.1f s\n",
+                sample.c_str(), resolution.c_str(), hf.sim().particles.size(), ev.initiation_pressure / 1e6,
+                p_first / 1e6, ev.breakdown_pressure / 1e6, ev.breakdown_time,
+                ev.stabilised ? ev.stabilised_pressure / 1e6 : std::nan(""), an::angle_to_reference(geo.axis) * rad2deg,
+                hf.sim().cracks.count(failure_mode::tension), hf.sim().cracks.count(failure_mode::shear), hw / 1e6,
+                hfair / 1e6, wall);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hydraulic_fracture: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

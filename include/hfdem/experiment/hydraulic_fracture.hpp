@@ -1,0 +1,481 @@
+// SPDX-License-Identifier: MIT
+/// \file The hydraulic-fracturing experiment of SPEC.md §4 (R3; issue 6 items 1-4): a square
+/// bonded specimen of a sample's material (hf_specimen.hpp) confined by servo walls (sigma_H on
+/// x, sigma_h on y, held during injection), aperture parameters from the permeability
+/// calibration (experiment/permeameter.hpp, so the matrix has the sample's permeability, or
+/// given), a central wellbore carved out (specimen::carve_wellbore), an optional strength-free
+/// notch along sigma_H or sigma_h (specimen::install_notch), pore pressure 0 initially and at
+/// the four drained sides, the wellbore a domain of its own volume with the fluid's
+/// compressibility, constant injection rate per unit thickness Q / h_open (SPEC.md §4, MODEL.md
+/// §8.5), viscosity 100 000 cp.
+///
+/// Flow: pipes of intact bonds use the residual-closure law w0 F0 / (F + F0) (MODEL.md §8.3); a
+/// broken bond's pipe persists (pinned contact) and, once its contact carries no compression,
+/// opens as w0 + m_w g (the tensile-gap branch, m_w = 1 by default): fluid follows the fracture.
+/// Notch pipes (smooth joints) take the same law with the joint force and opening.
+///
+/// Schedule (MODEL.md §8.8 quasi-static): per coupled cycle, mechanical steps with density
+/// scaling (MODEL.md §1.5) and local damping under the frozen pressure forces, at least
+/// `mech_steps` and then more in chunks of `mech_steps` until the network force ratio
+/// (specimen::network_force_ratio) is below `ufr_tolerance` or `max_mech_steps` are spent (the
+/// automatic adaptation of N_m asked by §8.8); then one implicit (backward-Euler) flow step of
+/// physical length dt_f. dt_f adapts so that the wellbore pressure changes by about
+/// `pressure_step` per flow step (rigid-hole ramp dP/dt = K_f Q / V_w for the first step,
+/// MODEL.md §8.5) and never grows while bonds are breaking. The MODEL.md §8.7 |dV|/V limit
+/// (halve dt_f when some domain's |dV|/V exceeded `max_volume_change`) is available but off by
+/// default: it is an accuracy rule of the explicit scheme; with the implicit solver a short
+/// step isolates a freshly opened pore from the wellbore for that step, so its K_f dV/V term
+/// acts as a stiff spring and the staggered scheme oscillates, while a step long against the
+/// pore's filling time V/(K_f C) lets it follow the wellbore pressure (measured: halving down to
+/// 1e-6 s made the coarse mortar run diverge).
+///
+/// Zero-pressure rule (default): every domain starts saturated at P = 0 (the thesis' dry,
+/// drained specimen) and the P >= 0 floor (MODEL.md §8.4) clips expansion, i.e. the fluid
+/// cavitates. A domain at P <= 0 therefore holds a void, and its mechanical volume change in
+/// the next step does not enter eq. (4-5) (last_volume set to the current volume before the
+/// solve; the solver's ledger stays exact); it is pressurised by inflow only. Without the rule a
+/// cavitated pore that closes again is charged K_f dV/V at once, and the coarse mortar run
+/// diverged (pressures of 10^2 MPa, thousands of shear cracks) at 3 MPa.
+///
+/// Dry pores (option): the specimen is dry and drained (SPEC.md §4). With `dry_pores` every domain
+/// but the wellbore starts dry: held at P = 0 (a sink that stores what flows in and does not
+/// react to its mechanical volume change: it holds air, not fluid). Its inflow is summed; when
+/// it reaches the domain's pore volume the domain is filled and becomes a free (wet) domain of
+/// eq. (4-5) (MODEL.md §8.4) starting at P = 0. The fluid front is the edge of the wet domains,
+/// so the fluid lag needs no pressure threshold. The solver's ledger counts the volume taken by
+/// dry domains as (negative) fixed_supply, so it stays exact. Without this, the implicit solve
+/// gives every domain a tiny positive pressure at once and every closed pore of the matrix acts
+/// as a stiff fluid spring K_f (2R)^2 / V_d on its discs (docs/flow.md).
+///
+/// Relaxed pressure forces: the discs are pushed by P_r, updated after each flow step as
+/// P_r += omega (P - P_r). A crack that opens in the quasi-static mechanics has almost no
+/// stiffness against the opening, while the fluid in it is stiff (K_f dV/V): the staggered
+/// scheme then alternates between an overshooting opening (P drops) and closing (P spikes).
+/// With relaxation the linearised iteration factor is 1 - omega (1 + k_f c) instead of -k_f c
+/// (k_f c = fluid over mechanical stiffness); the equilibrium is unchanged and the forces lag
+/// the pressure by about dt_f / omega. omega = 1 is the plain staggered scheme.
+///
+/// Stop: when a crack lies within `boundary_margin` R_max of a side of the box (the fracture
+/// reached the boundary), the run continues for `post_reach_fraction` of the elapsed time (the
+/// stabilised pressure), or it ends at max_time / max_flow_steps.
+#pragma once
+#include <hfdem/analysis/fracture_metrics.hpp>
+#include <hfdem/core/error.hpp>
+#include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem/experiment/permeameter.hpp>
+#include <hfdem/flow/aperture/per_class.hpp>
+#include <hfdem/flow/aperture/residual_closure.hpp>
+#include <hfdem/flow/coupling.hpp>
+#include <hfdem/flow/implicit_solver.hpp>
+#include <hfdem/specimen/joints.hpp>
+#include <hfdem/specimen/wellbore.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace hfdem::experiment {
+
+/// Every setting of one hydraulic-fracturing run. SI units.
+struct hf_params {
+  hf_sample sample = hf_samples[4];   ///< geometry, stresses, notch, permeability (SPEC.md §4)
+  double r_min = 0;                   ///< smallest radius [m]; 0 = coarse (hf_r_min), > 0 otherwise
+  std::uint64_t seed = 1;             ///< packing seed
+  /// Notch length beyond the wellbore wall in mean disc diameters [-], > 0 (issue: 1-2 diameters).
+  double notch_diameters = 1.5;
+  std::optional<double> notch_angle_deg{};  ///< override the sample's notch direction [deg]
+  double injection_rate = spec_injection_rate;   ///< Q [m^3/s] (SPEC.md §4: 0.1 cc/min), > 0
+  double fluid_bulk_modulus = spec_fluid_bulk_modulus;  ///< K_f [Pa], > 0
+  double viscosity = spec_viscosity;  ///< mu_f [Pa s], > 0
+  /// Aperture law; unset = calibrate w0 on the confined specimen to the sample's permeability.
+  std::optional<flow::residual_closure::params> aperture{};
+  double tension_multiplier = 1.0;    ///< m_w [-] in [0, 1] when calibrating
+  /// Dry specimen (SPEC.md §4): a domain at zero pressure has not been reached by the fluid, so
+  /// its mechanical volume change does not pressurise it (file comment).
+  bool dry_pores = false;
+  /// A free domain at P <= 0 ignores its mechanical volume change for the step (file comment).
+  bool zero_pressure_rule = true;
+  // quasi-static mechanics (MODEL.md §8.8)
+  std::uint64_t mech_steps = 20;      ///< minimum mechanical steps per flow step [-], >= 1
+  std::uint64_t max_mech_steps = 2000;  ///< cap of mechanical steps per flow step [-], >= mech_steps
+  double ufr_tolerance = 1e-2;        ///< network force ratio that ends the mechanical sub-steps [-], > 0
+  double force_relaxation = 0.5;      ///< omega of the relaxed pressure forces [-] in (0, 1] (file comment)
+  std::uint64_t settle_cycles = 3000; ///< equilibrium cycles after carving the wellbore [-]
+  // fluid step
+  double pressure_step = 0.1e6;       ///< target |dP_w| per flow step [Pa], > 0
+  double max_volume_change = 0.05;    ///< |dV|/V per flow step above which dt_f is halved [-], > 0
+  bool limit_volume_change = false;   ///< apply the |dV|/V rule (off: see the file comment)
+  double max_dt_growth = 4.0;         ///< dt_f never exceeds this times the ramp step [-], >= 1
+  double min_flow_fraction = 1e-3;    ///< smallest dt_f / ramp step [-], > 0
+  // stopping
+  double boundary_margin = 2.0;       ///< "reached the boundary": crack within this x R_max of a side [-], > 0
+  double post_reach_fraction = 0.5;   ///< continue this fraction of the elapsed time after reaching [-], >= 0
+  double max_time = 0;                ///< flow time cap [s]; 0 = 20 x the Hubbert-Willis ramp time (T = 5 MPa)
+  std::uint64_t max_flow_steps = 20000;  ///< [-], >= 1
+
+  double resolved_r_min() const { return r_min > 0 ? r_min : hf_r_min(hf_resolution::coarse, sample.side); }
+
+  void validate() const {
+    require_positive("side", sample.side);
+    require_positive("wellbore_diameter", sample.wellbore_diameter);
+    if (!(sample.wellbore_diameter < 0.5 * sample.side))
+      throw_invalid("wellbore_diameter", sample.wellbore_diameter, "(0, side / 2): the wellbore must lie inside the specimen");
+    require_positive("open_length", sample.open_length);
+    require_non_negative("sigma_H", sample.sigma_H);
+    require_non_negative("sigma_h", sample.sigma_h);
+    require_non_negative("r_min", r_min);
+    require_positive("notch_diameters", notch_diameters);
+    if (notch_angle_deg) require_finite("notch_angle_deg", *notch_angle_deg);
+    require_positive("injection_rate", injection_rate);
+    require_positive("fluid_bulk_modulus", fluid_bulk_modulus);
+    require_positive("viscosity", viscosity);
+    if (aperture) aperture->validate();
+    require_closed("tension_multiplier", tension_multiplier, 0.0, 1.0);
+    require_at_least("mech_steps", double(mech_steps), 1.0);
+    require_at_least("max_mech_steps", double(max_mech_steps), double(mech_steps));
+    require_positive("ufr_tolerance", ufr_tolerance);
+    require_open("force_relaxation", force_relaxation, 0.0, 1.0 + 1e-12);
+    require_positive("pressure_step", pressure_step);
+    require_positive("max_volume_change", max_volume_change);
+    require_at_least("max_dt_growth", max_dt_growth, 1.0);
+    require_positive("min_flow_fraction", min_flow_fraction);
+    require_positive("boundary_margin", boundary_margin);
+    require_non_negative("post_reach_fraction", post_reach_fraction);
+    require_non_negative("max_time", max_time);
+    require_at_least("max_flow_steps", double(max_flow_steps), 1.0);
+    // the notch must end inside the specimen
+    const double r = resolved_r_min();
+    const double rbar = 0.5 * (1 + 1.66) * r;
+    const double reach = 0.5 * sample.wellbore_diameter + notch_diameters * 2 * rbar;
+    if (!(reach < 0.5 * sample.side - 2 * 1.66 * r))
+      throw_invalid("notch_diameters", notch_diameters, "a notch that ends inside the specimen");
+    specimen::genesis_params g{.width = sample.side, .height = sample.side, .r_min = r};
+    g.validate();
+  }
+};
+
+/// One recorded flow step.
+struct hf_record {
+  double time = 0;             ///< flow time at the end of the step [s]
+  double pressure = 0;         ///< wellbore pressure [Pa]
+  double dt = 0;               ///< flow step [s]
+  std::size_t cracks = 0, tensile = 0, shear = 0;  ///< cumulative counts
+  std::size_t wellbore_cracks = 0;  ///< cracks with a parent disc on the wellbore polygon
+  std::uint64_t mech_steps = 0;     ///< mechanical steps of this cycle
+  double ufr = 0;                   ///< network force ratio after them
+  double sigma_x = 0, sigma_y = 0;  ///< mean wall stresses (left/right, bottom/top) [Pa]
+  double injected = 0;              ///< cumulative Q_src dt [m^3]
+  double wellbore_storage = 0;      ///< cumulative V_w dP / K_f + dV_w [m^3]
+  double wellbore_outflow = 0;      ///< cumulative flow from the wellbore into the specimen [m^3]
+  double boundary_outflow = 0;      ///< cumulative outflow into the drained sides [m^3]
+  double max_volume_change = 0;     ///< largest |dV|/V of the step [-]
+  std::array<double, 2> tip{0, 0};    ///< crack-tip distance of each wing from the centre [m]
+  std::array<double, 2> front{0, 0};  ///< fluid-front distance of each wing [m]
+};
+
+/// The experiment: build(), then inject(observer). The simulation and the coupling stay
+/// inside (the coupling must not move: it points the crack clock at its fluid clock).
+class hydraulic_fracture {
+ public:
+  using law = flow::per_class<flow::residual_closure, flow::residual_closure>;
+  using coupling = flow::coupled_flow<hf_simulation, law, flow::implicit_solver<double>>;
+
+  explicit hydraulic_fracture(const hf_params& p) : p_(p) { p_.validate(); }
+  hydraulic_fracture(const hydraulic_fracture&) = delete;
+  hydraulic_fracture& operator=(const hydraulic_fracture&) = delete;
+
+  /// \brief Genesis, confinement, aperture calibration, wellbore, notch, equilibrium, pore
+  /// network. progress(sim) is called at the genesis' equilibrium checks.
+  template <class Progress>
+  void build(Progress&& progress) {
+    const auto& mat = specimen::material_by_name(p_.sample.material);
+    mat_ = &mat;
+    const double rmin = p_.resolved_r_min();
+    g_ = hf_genesis_params(p_.sample.side, rmin, p_.seed);
+    vessel_ = build_hf_specimen(sim_, mat, g_, p_.sample.sigma_H, p_.sample.sigma_h, spec_rep_, progress);
+    auto box = specimen::box_of(sim_, vessel_);
+    centre_ = {0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
+    // aperture parameters: given, or calibrated to the sample's permeability (MODEL.md §8.9)
+    if (p_.aperture) {
+      law_.matrix = *p_.aperture;
+    } else {
+      aperture_calibration_params cp{.target_permeability = p_.sample.permeability_md * millidarcy,
+                                     .tension_multiplier = p_.tension_multiplier};
+      calibration_ = calibrate_aperture(sim_, box.x0, box.x1, box.y0, box.y1, cp);
+      law_.matrix = calibration_->law;
+    }
+    law_.fracture = law_.matrix;
+    // wellbore and notch (SPEC.md §4)
+    r_w_ = 0.5 * p_.sample.wellbore_diameter;
+    well_rep_ = specimen::carve_wellbore(sim_, {.x = centre_.x, .y = centre_.y, .radius = r_w_});
+    const double rbar = mean_radius(sim_);
+    r_max_ = 0;
+    for (std::size_t i = 0; i < sim_.particles.size(); ++i) r_max_ = std::max(r_max_, double(sim_.particles.radius[i]));
+    if (p_.sample.notch != notch_direction::none || p_.notch_angle_deg) {
+      notch_angle_ = p_.notch_angle_deg ? *p_.notch_angle_deg : (p_.sample.notch == notch_direction::along_sigma_H ? 0.0 : 90.0);
+      notch_length_ = p_.notch_diameters * 2 * rbar;
+      auto jp = specimen::notch_joint_params(mat);
+      notch_rep_ = specimen::install_notch(sim_, {.x = centre_.x, .y = centre_.y, .wellbore_radius = r_w_,
+                                                  .length = notch_length_, .angle = notch_angle_},
+                                           jp);
+    }
+    settle_ = specimen::equilibrate(sim_, vessel_, g_, p_.settle_cycles, g_.stress_tolerance, [](const auto&) {});
+    sim_.cracks.clear();  // cracks of the confinement / carving are not part of the injection record
+    // pore network (MODEL.md §8.1, §8.5): drained sides at 0, wellbore with the injection rate
+    flow::coupling_params<double> cp{
+        .fluid = {.bulk_modulus = p_.fluid_bulk_modulus, .viscosity = p_.viscosity, .pressure_floor = true},
+        .initial_pressure = 0,
+        .gap_tolerance = 1e-9,
+        .reservoir_pipe_length_scale = 0.5,
+        .wellbore_pipe_length_scale = 0.5,
+        .wellbore_point = vec<dim2, double>(centre_.x, centre_.y),
+        .wellbore_rate = p_.injection_rate / p_.sample.open_length,  // SPEC.md §4: per unit thickness
+    };
+    cp.apply_forces = false;  // written here from the relaxed pressures (file comment)
+    flow_ = std::make_unique<coupling>(sim_, cp, law_, flow::sub_cycled{.n_mech = p_.mech_steps});
+    const auto& net = flow_->network();
+    if (net.wellbore() == flow::no_index)
+      throw simulation_error("hfdem: hydraulic_fracture: the wellbore centre lies in no pore domain");
+    wb_ids_.clear();
+    for (std::size_t i : net.domain_cycle(net.wellbore())) wb_ids_.insert(sim_.particles.id[i]);
+    for (std::size_t k = 0; k < net.num_pipes(); ++k) {
+      const auto& q = net.pipes()[k];
+      if (!q.to_reservoir && (q.a == net.wellbore() || q.b == net.wellbore())) wb_pipes_.push_back(k);
+    }
+    last_vw_ = net.volume(net.wellbore());
+    relaxed_.assign(net.num_domains(), 0.0);
+    filled_.assign(net.num_domains(), 0.0);
+    if (p_.dry_pores)
+      for (std::size_t d = 0; d < net.num_domains(); ++d)
+        if (d != net.wellbore()) flow_->state().fixed[d] = 1;  // dry: a P = 0 sink until filled
+    force_.assign(net.num_discs(), vec<dim2, double>::Zero());
+    scratch_.assign(net.num_discs(), vec<dim2, double>::Zero());
+    built_ = true;
+  }
+  void build() {
+    build([](const auto&) {});
+  }
+
+  /// \brief Injects until the fracture reached a side and the post-reach time passed (or a
+  /// cap); observer(*this, record) is called after every flow step.
+  template <class Observer>
+  void inject(Observer&& observer) {
+    if (!built_) throw simulation_error("hfdem: hydraulic_fracture: call build() before inject()");
+    auto& cf = *flow_;
+    const auto& net = cf.network();
+    const std::size_t wb = net.wellbore();
+    const double q_src = p_.injection_rate / p_.sample.open_length;
+    const double ramp = p_.fluid_bulk_modulus * q_src / net.volume(wb);  // MODEL.md §8.5 rigid-hole ramp
+    dt_ramp_ = p_.pressure_step / ramp;
+    double t_cap = p_.max_time;
+    if (!(t_cap > 0)) {
+      const double hw = std::max(3 * p_.sample.sigma_h - p_.sample.sigma_H + 5e6, 5e6);
+      t_cap = 20 * hw / ramp;
+    }
+    double dt = dt_ramp_;
+    std::vector<double> vol_old(net.volumes().begin(), net.volumes().end());
+    hf_record rec;
+    reached_time_ = -1;
+    const auto box0 = specimen::box_of(sim_, vessel_);
+    for (std::uint64_t n = 0; n < p_.max_flow_steps; ++n) {
+      // quasi-static mechanics under the frozen pressure forces (MODEL.md §8.8)
+      std::uint64_t m = 0;
+      double ufr = 0;
+      do {
+        sim_.run(p_.mech_steps);
+        m += p_.mech_steps;
+        ufr = specimen::network_force_ratio(sim_, g_.floater_contacts);
+      } while (ufr > p_.ufr_tolerance && m + p_.mech_steps <= p_.max_mech_steps);
+      const std::size_t cracks_before = rec.cracks;
+      const double p_old = cf.state().pressure[wb];
+      if (p_.zero_pressure_rule && !p_.dry_pores) {  // file comment: a pore at P = 0 holds a void
+        cf.prepare();
+        auto& st = cf.state();
+        for (std::size_t d = 0; d < net.num_domains(); ++d)
+          if (d != wb && !st.fixed[d] && !(st.pressure[d] > 0)) st.last_volume[d] = net.volume(d);
+      }
+      cf.flow_step(dt);
+      if (p_.dry_pores) fill_dry_domains(dt);
+      write_relaxed_forces();
+      const double p_new = cf.state().pressure[wb];
+      // ledger of the wellbore (issue 6 item 8: injected = storage + flow into the specimen)
+      const double vw = net.volume(wb);
+      rec.injected += q_src * dt;
+      rec.wellbore_storage += vw * (p_new - p_old) / cf.effective_bulk_modulus() + (vw - last_vw_);
+      last_vw_ = vw;
+      double qout = 0;
+      for (std::size_t k : wb_pipes_) qout += (net.pipes()[k].a == wb ? 1.0 : -1.0) * cf.state().flow_rate[k];
+      rec.wellbore_outflow += qout * dt;
+      rec.boundary_outflow = cf.state().ledger.boundary_outflow;
+      double dvmax = 0;
+      const auto V = net.volumes();
+      for (std::size_t d = 0; d < V.size(); ++d) {
+        dvmax = std::max(dvmax, std::abs(V[d] - vol_old[d]) / V[d]);
+        vol_old[d] = V[d];
+      }
+      rec.time = cf.flow_time();
+      rec.pressure = p_new;
+      rec.dt = dt;
+      rec.mech_steps = m;
+      rec.ufr = ufr;
+      rec.max_volume_change = dvmax;
+      count_cracks(rec);
+      const auto st = specimen::wall_stresses(sim_, vessel_);
+      rec.sigma_x = 0.5 * (st[1] + st[3]);
+      rec.sigma_y = 0.5 * (st[0] + st[2]);
+      track_tips(rec);
+      records_.push_back(rec);
+      observer(*this, rec);
+      // reached a side?
+      if (reached_time_ < 0 && crack_near_boundary(box0)) reached_time_ = rec.time;
+      if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction)) break;
+      if (rec.time >= t_cap) break;
+      // next flow step (file comment)
+      const double dp = std::abs(p_new - p_old);
+      double next = dp > 0 ? dt * std::clamp(p_.pressure_step / dp, 0.5, 2.0) : 2 * dt;
+      if (rec.cracks > cracks_before) next = std::min(next, dt);
+      if (p_.limit_volume_change && dvmax > p_.max_volume_change) next = std::min(next, 0.5 * dt);
+      dt = std::clamp(next, p_.min_flow_fraction * dt_ramp_, p_.max_dt_growth * dt_ramp_);
+    }
+  }
+
+  // ---- access ---------------------------------------------------------------------------
+  const hf_params& params() const { return p_; }
+  hf_simulation& sim() { return sim_; }
+  const hf_simulation& sim() const { return sim_; }
+  coupling& flow() { return *flow_; }
+  const coupling& flow() const { return *flow_; }
+  const std::vector<hf_record>& records() const { return records_; }
+  const specimen::material& material() const { return *mat_; }
+  const specimen::rectangle_vessel& vessel() const { return vessel_; }
+  const hf_specimen_report& specimen_report() const { return spec_rep_; }
+  const std::optional<aperture_calibration>& calibration() const { return calibration_; }
+  const law::params& aperture_law() const { return law_; }
+  const specimen::wellbore_report& wellbore_report() const { return well_rep_; }
+  const specimen::joint_report& notch_report() const { return notch_rep_; }
+  const specimen::stage_report& settle_report() const { return settle_; }
+  analysis::point2 centre() const { return centre_; }
+  double wellbore_radius() const { return r_w_; }
+  double notch_angle_deg() const { return notch_angle_; }
+  double notch_length() const { return notch_length_; }
+  double max_radius() const { return r_max_; }
+  double ramp_dt() const { return dt_ramp_; }
+  /// Flow time when a crack first came within the boundary margin of a side [s] (< 0: never).
+  double reached_time() const { return reached_time_; }
+  /// Is the crack of persistent parent ids (a, b) on the wellbore wall?
+  bool on_wellbore(std::uint32_t a, std::uint32_t b) const { return wb_ids_.count(a) || wb_ids_.count(b); }
+
+  /// Crack positions [m] (all events so far).
+  std::vector<analysis::point2> crack_points() const {
+    std::vector<analysis::point2> pts;
+    for (const auto& e : sim_.cracks.events) pts.push_back({double(e.position[0]), double(e.position[1])});
+    return pts;
+  }
+  /// Domains filled with fluid so far (wellbore excluded).
+  std::size_t wet_domains() const { return wet_; }
+  /// Centroids of the wet pore domains (wellbore excluded; without dry_pores: P > 0) [m].
+  std::vector<analysis::point2> pressurised_points() const {
+    const auto& net = flow_->network();
+    const auto x = std::span<const vec<dim2, double>>(sim_.particles.position);
+    std::vector<analysis::point2> pts;
+    for (std::size_t d = 0; d < net.num_domains(); ++d) {
+      if (d == net.wellbore()) continue;
+      if (p_.dry_pores ? flow_->state().fixed[d] != 0 : !(flow_->state().pressure[d] > 0)) continue;
+      const auto c = net.centroid(d, x);
+      pts.push_back({double(c.x()), double(c.y())});
+    }
+    return pts;
+  }
+
+ private:
+  // Dry domains (held at 0) collect their inflow; a domain whose inflow reached its pore volume
+  // is filled: from then on a free (wet) domain of eq. (4-5) (file comment).
+  void fill_dry_domains(double dt) {
+    auto& st = flow_->state();
+    const auto& net = flow_->network();
+    const auto pipes = net.pipes();
+    for (std::size_t k = 0; k < pipes.size(); ++k) {
+      const auto& q = pipes[k];
+      if (q.to_reservoir) continue;
+      const double v = st.flow_rate[k] * dt;  // a -> b
+      if (st.fixed[q.b] && !st.fixed[q.a] && v > 0) filled_[q.b] += v;
+      if (st.fixed[q.a] && !st.fixed[q.b] && v < 0) filled_[q.a] -= v;
+    }
+    for (std::size_t d = 0; d < net.num_domains(); ++d)
+      if (st.fixed[d] && d != net.wellbore() && filled_[d] >= net.volume(d)) {
+        st.fixed[d] = 0;
+        st.pressure[d] = 0;
+        st.last_volume[d] = net.volume(d);
+        ++wet_;
+      }
+  }
+  // P_r += omega (P - P_r), then the MODEL.md §8.6 edge-form forces of P_r replace the last ones.
+  void write_relaxed_forces() {
+    const auto& st = flow_->state();
+    for (std::size_t d = 0; d < relaxed_.size(); ++d) relaxed_[d] += p_.force_relaxation * (st.pressure[d] - relaxed_[d]);
+    std::fill(scratch_.begin(), scratch_.end(), vec<dim2, double>::Zero());
+    flow::add_pressure_forces<double>(flow_->network(), std::span<const vec<dim2, double>>(sim_.particles.position),
+                                      std::span<const double>(sim_.particles.radius), std::span<const double>(relaxed_),
+                                      std::span<vec<dim2, double>>(scratch_));
+    auto& af = sim_.particles.applied_force;
+    for (std::size_t i = 0; i < scratch_.size(); ++i) af[i] += scratch_[i] - force_[i];
+    std::swap(force_, scratch_);
+  }
+  void count_cracks(hf_record& rec) const {
+    rec.cracks = sim_.cracks.events.size();
+    rec.tensile = sim_.cracks.count(failure_mode::tension);
+    rec.shear = sim_.cracks.count(failure_mode::shear);
+    std::size_t w = 0;
+    for (const auto& e : sim_.cracks.events) w += on_wellbore(e.particle_a, e.particle_b);
+    rec.wellbore_cracks = w;
+  }
+  void track_tips(hf_record& rec) const {
+    const auto pts = crack_points();
+    if (pts.empty()) return;
+    const auto g = analysis::fracture_wings(pts, centre_);
+    const auto wet = pressurised_points();
+    for (std::size_t k = 0; k < 2; ++k) {
+      rec.tip[k] = g.wing[k].tip_distance;
+      rec.front[k] = g.wing[k].cracks ? analysis::fluid_front(wet, centre_, g.wing[k].azimuth, 2 * r_max_) : 0.0;
+    }
+  }
+  bool crack_near_boundary(const specimen::vessel_box& b) const {
+    const double m = p_.boundary_margin * r_max_;
+    for (const auto& e : sim_.cracks.events) {
+      const double x = double(e.position[0]), y = double(e.position[1]);
+      if (x - b.x0 < m || b.x1 - x < m || y - b.y0 < m || b.y1 - y < m) return true;
+    }
+    return false;
+  }
+
+  hf_params p_;
+  const specimen::material* mat_ = nullptr;
+  specimen::genesis_params g_{};
+  hf_simulation sim_;
+  specimen::rectangle_vessel vessel_{};
+  hf_specimen_report spec_rep_{};
+  std::optional<aperture_calibration> calibration_{};
+  law::params law_{};
+  specimen::wellbore_report well_rep_{};
+  specimen::joint_report notch_rep_{};
+  specimen::stage_report settle_{};
+  std::unique_ptr<coupling> flow_;
+  std::unordered_set<std::uint32_t> wb_ids_;
+  std::vector<std::size_t> wb_pipes_;
+  std::vector<hf_record> records_;
+  std::vector<double> relaxed_, filled_;
+  std::size_t wet_ = 0;
+  std::vector<vec<dim2, double>> force_, scratch_;
+  analysis::point2 centre_{};
+  double r_w_ = 0, r_max_ = 0, notch_angle_ = std::numeric_limits<double>::quiet_NaN(), notch_length_ = 0;
+  double last_vw_ = 0, dt_ramp_ = 0, reached_time_ = -1;
+  bool built_ = false;
+};
+
+}  // namespace hfdem::experiment
