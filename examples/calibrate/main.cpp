@@ -5,7 +5,8 @@
 // cohesion_MPa, friction_deg), DIR/curves/*.csv (stress–strain records), DIR/mohr.json and
 // PNG pictures (stress–strain curves per test, Mohr circles with the fitted envelope).
 //   calibrate --material mortar --tests tension,ucs,biaxial,brazilian --seeds 5 --out DIR
-//             [--params fitted.toml] [--size-factor f] [--rate r] [--threads n] [--plane-strain]
+//             [--params fitted.toml] [--size-factor f] [--rate r] [--increment de [--hold-ufr u]]
+//             [--threads n] [--plane-strain]
 #include <CLI/CLI.hpp>
 
 #include <hfdem/experiment/calibration.hpp>
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
   std::string material = "mortar", tests = "tension,ucs,biaxial,brazilian", out = "calibrate_out", params_file;
   std::string target_file;
   unsigned seeds = 5, threads = 2;
-  double size_factor = 1.0, rate = 0, rmin = 0;
+  double size_factor = 1.0, rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
   bool plane_strain = false, quiet = false, fit = false;
   app.add_option("--material", material, "lean_shale, rich_shale, sandstone1, sandstone2 or mortar");
   app.add_option("--tests", tests, "comma-separated subset of tension,ucs,biaxial,brazilian");
@@ -67,6 +68,9 @@ int main(int argc, char** argv) {
   app.add_option("--size-factor", size_factor, "specimen width and height x this (1 = SPEC size)");
   app.add_option("--rmin", rmin, "smallest radius [m] (default: the material's 0.3 mm)");
   app.add_option("--rate", rate, "axial strain per cycle (default 1e-7)");
+  app.add_option("--increment", increment,
+                 "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
+  app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
   app.add_option("--threads", threads, "worker threads (seeds and tests in parallel)");
   app.add_flag("--plane-strain", plane_strain, "report E and nu under plane strain (default: plane stress)");
   app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (not available yet)");
@@ -98,6 +102,8 @@ int main(int argc, char** argv) {
     p.size_factor = size_factor;
     p.r_min = rmin;
     if (rate > 0) p.loading.strain_rate = rate;
+    p.loading.increment = increment;
+    if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
     if (plane_strain) p.fit.convention = analysis::plane_convention::plane_strain;
     std::filesystem::create_directories(out + "/curves");
@@ -199,6 +205,8 @@ int main(int argc, char** argv) {
     io::json_value set = io::json_value::object();
     set["strain_rate_per_cycle"] = p.loading.strain_rate;
     set["elastic_speedup"] = p.loading.elastic_speedup;
+    set["increment"] = p.loading.increment;
+    set["hold_ufr"] = p.loading.hold_ufr;
     set["size_factor"] = p.size_factor;
     set["threads"] = double(p.threads);
     set["fit_window"] = io::json_value::array({p.fit.lower_fraction, p.fit.upper_fraction});

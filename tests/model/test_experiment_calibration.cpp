@@ -154,6 +154,27 @@ TEST_CASE("experiment: halving the platen rate changes the mean UCS by less than
   CHECK(std::abs(fast - slow) < 0.03 * slow);
 }
 
+TEST_CASE("experiment: strain-controlled UCS records one equilibrated sample per increment") {
+  const auto& s = specimen_of(1);
+  const single_thread one;
+  auto sim = s.sim;
+  const double inc = 5e-5;  // about 65 samples to the peak, 25 in the 20-60 % fit window
+  const auto r = run_uniaxial(sim, s.vessel, {.confinement = 0,
+                                              .loading = {.strain_rate = 3e-7, .elastic_speedup = 2.0,
+                                                          .increment = inc, .hold_ufr = 1e-2},
+                                              .equilibrium = s.params});
+  REQUIRE(r.reason == stop_reason::post_peak_drop);
+  const auto& h = r.history.samples;
+  REQUIRE(h.size() > 10);
+  // The platens close by exactly one increment between samples: epsilon_1 = n x increment.
+  for (std::size_t n = 1; n < h.size(); ++n) CHECK(h[n].axial_strain == doctest::Approx(double(n) * inc).epsilon(1e-6));
+  // The pre-peak branch is elastic and rate-insensitive: the equilibrated record gives the
+  // modulus of the continuous regression record (same specimen) to 3 %.
+  const auto f = analysis::elastic_moduli(r.history.axial_strain(), r.history.lateral_strain(), r.history.axial_stress());
+  CHECK(f.young == doctest::Approx(recorded_young).epsilon(0.03));
+  CHECK(r.history.samples.back().axial_stress < 0.8 * r.peak_stress);
+}
+
 TEST_CASE("experiment: direct tension and Brazilian records follow their definitions") {
   const auto& s = specimen_of(1);
   const single_thread one;
@@ -197,6 +218,8 @@ TEST_CASE("experiment: bad parameters name the parameter") {
   CHECK(message_of([] { loading_params{.strain_rate = 0}.validate(); }).find("strain_rate") != std::string::npos);
   CHECK(message_of([] { loading_params{.elastic_speedup = 0.5}.validate(); }).find("elastic_speedup") !=
         std::string::npos);
+  CHECK(message_of([] { loading_params{.increment = -1e-5}.validate(); }).find("increment") != std::string::npos);
+  CHECK(message_of([] { loading_params{.hold_ufr = 0}.validate(); }).find("hold_ufr") != std::string::npos);
   CHECK(message_of([] { stop_params{.post_peak_fraction = 1.2}.validate(); }).find("post_peak_fraction") !=
         std::string::npos);
   CHECK(message_of([] { stop_params{.record_interval = 0}.validate(); }).find("record_interval") != std::string::npos);

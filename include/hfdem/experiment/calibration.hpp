@@ -47,8 +47,9 @@ struct calibration_params {
   std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};           ///< packing seeds, >= 1 of them
   double size_factor = 1.0;  ///< specimen width and height x this [-] in (0, 10] (small runs)
   double r_min = 0;          ///< smallest radius [m], >= 0 (0: the material's, SPEC 0.3 mm)
-  /// Platen / grip loading. 1e-7 per cycle with 2x before the first crack: halving it changes
-  /// the mean UCS by less than 3 % (docs/calibration.md).
+  /// Platen / grip loading. 1e-7 per cycle with 2x before the first crack (continuous; set
+  /// loading.increment for strain-controlled UCS / biaxial loading with equilibrium holds).
+  /// The rate dependence of the peak is measured in docs/calibration.md "Quasi-static loading".
   loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0};
   stop_params ucs_stop{};                                    ///< UCS: stop at 0.8 x peak
   stop_params biaxial_stop{.post_peak_strain = 0.25};        ///< biaxial: only the peak is needed

@@ -127,7 +127,19 @@ struct loading_params {
   /// >= 1 (1: one constant rate). The crack-free branch is linear elastic and rate-insensitive;
   /// the peak is reached at strain_rate. A rate check halves both.
   double elastic_speedup = 1.0;
+  /// Strain-controlled loading with equilibrium holds (honoured by the UCS and biaxial twins,
+  /// uniaxial_test.hpp; the direct tension and Brazilian twins always load continuously)
+  /// [-] in [0, 1e-2]. 0: continuous loading at the rate above. > 0: the platens close by this
+  /// axial strain at the rate above, stop, and the specimen is cycled until the network force
+  /// ratio (specimen::network_force_ratio) is below hold_ufr or hold_cycles have passed; one
+  /// sample is recorded per increment, at the end of its hold.
+  double increment = 0;
+  double hold_ufr = 1e-2;              ///< a hold ends below this network force ratio [-] in (0, 1)
+  std::uint64_t hold_cycles = 20000;   ///< cycle cap of one hold [-], >= 1
+  std::uint64_t hold_check = 10;       ///< cycles between force-ratio checks in a hold [-], >= 1
 
+  /// True when the loading is strain-controlled with holds (increment > 0).
+  bool incremental() const { return increment > 0; }
   /// Rate for this cycle: ramp x (elastic_speedup before the first crack) x strain_rate.
   double rate(std::uint64_t k, bool cracked) const {
     return ramp_factor(k, ramp_steps) * (cracked ? 1.0 : elastic_speedup) * strain_rate;
@@ -135,6 +147,10 @@ struct loading_params {
   void validate() const {
     require_open("strain_rate", strain_rate, 0, 1e-3 + 1e-15);
     require_at_least("elastic_speedup", elastic_speedup, 1.0);
+    require_closed("increment", increment, 0, 1e-2);
+    require_open("hold_ufr", hold_ufr, 0, 1);
+    if (hold_cycles < 1) throw_invalid("hold_cycles", double(hold_cycles), "[1, inf)");
+    if (hold_check < 1) throw_invalid("hold_check", double(hold_check), "[1, inf)");
   }
 };
 

@@ -146,14 +146,42 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
   out.history.add(sample(0));
   std::uint64_t k = 0;
   out.reason = stop_reason::step_cap;
-  while (k < stop.max_steps) {
+  const auto& lp = p.loading;
+  auto set_platens = [&](double strain_per_cycle) {
     const double dt = double(sim.dt > 0 ? sim.dt : 1);
-    const double vel = 0.5 * h0 * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt;  // each end moves half
+    const double vel = 0.5 * h0 * strain_per_cycle / dt;  // each end moves half
     sim.walls[v.wall[R::top]].velocity = vec_t(0, -vel);
     sim.walls[v.wall[R::bottom]].velocity = vec_t(0, vel);
-    sim.step();
-    ++k;
-    if (k % stop.record_interval != 0) continue;
+  };
+  std::uint64_t moving = 0;  // cycles with the platens moving (the ramp counts these)
+  double applied = 0;        // strain applied in the current increment (incremental loading)
+  while (k < stop.max_steps) {
+    const double rate = lp.rate(moving, sim.cracks.size() > out.cracks_before);
+    if (!lp.incremental()) {
+      set_platens(rate);
+      sim.step();
+      ++k;
+      ++moving;
+      if (k % stop.record_interval != 0) continue;
+    } else {
+      // Strain-controlled: close by `increment`, then hold until the network is in equilibrium.
+      const double d = std::min(rate, lp.increment - applied);
+      set_platens(d);
+      sim.step();
+      ++k;
+      ++moving;
+      applied += d;
+      if (applied < lp.increment * (1 - 1e-9)) continue;
+      applied = 0;
+      set_platens(0);
+      for (std::uint64_t held = 0; held < lp.hold_cycles && k < stop.max_steps;) {
+        const std::uint64_t n = std::min({lp.hold_check, lp.hold_cycles - held, stop.max_steps - k});
+        sim.run(n);
+        k += n;
+        held += n;
+        if (specimen::network_force_ratio(sim, p.equilibrium.floater_contacts) < lp.hold_ufr) break;
+      }
+    }
     out.history.add(sample(k));
     if (out.history.dropped(stop)) {
       out.reason = stop_reason::post_peak_drop;
