@@ -108,25 +108,10 @@ brazilian_result run_brazilian(simulation<M>& sim, const specimen::rectangle_ves
     return s;
   };
   out.history.add(sample(0));
-  std::uint64_t k = 0;
-  while (k < p.stop.max_steps) {
-    const double dt = double(sim.dt > 0 ? sim.dt : 1);
-    const double vel = 0.5 * out.diameter * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt;  // each end moves half
+  const std::uint64_t k = run_loading(sim, p, out, out.diameter, [&](double vel) {
     sim.walls[v.wall[R::top]].velocity = vec_t(0, -vel);
     sim.walls[v.wall[R::bottom]].velocity = vec_t(0, vel);
-    sim.step();
-    ++k;
-    if (k % p.stop.record_interval != 0) continue;
-    out.history.add(sample(k));
-    if (out.history.dropped(p.stop)) {
-      out.reason = stop_reason::post_peak_drop;
-      break;
-    }
-    if (out.history.samples.back().axial_strain >= p.stop.max_strain) {
-      out.reason = stop_reason::strain_cap;
-      break;
-    }
-  }
+  }, sample);
   for (std::size_t s : {R::bottom, R::top}) sim.walls[v.wall[s]].velocity.setZero();
   out.steps = k;
   out.peak_force = out.history.samples[out.history.peak_index].force;

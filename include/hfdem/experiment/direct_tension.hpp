@@ -114,25 +114,10 @@ direct_tension_result run_direct_tension(simulation<M>& sim, const specimen::rec
     return s;
   };
   out.history.add(sample(0));
-  std::uint64_t k = 0;
-  while (k < p.stop.max_steps) {
-    const double dt = double(sim.dt > 0 ? sim.dt : 1);
-    const double vel = 0.5 * out.gauge_length * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt;  // each end moves half
+  const std::uint64_t k = run_loading(sim, p, out, out.gauge_length, [&](double vel) {
     for (auto i : top) sim.particles.velocity[i] = vec_t(0, vel);
     for (auto i : bottom) sim.particles.velocity[i] = vec_t(0, -vel);
-    sim.step();
-    ++k;
-    if (k % p.stop.record_interval != 0) continue;
-    out.history.add(sample(k));
-    if (out.history.dropped(p.stop)) {
-      out.reason = stop_reason::post_peak_drop;
-      break;
-    }
-    if (out.history.samples.back().axial_strain >= p.stop.max_strain) {
-      out.reason = stop_reason::strain_cap;
-      break;
-    }
-  }
+  }, sample);
   for (auto* g : {&bottom, &top})
     for (auto i : *g) sim.particles.velocity[i].setZero();
   out.steps = k;

@@ -6,6 +6,7 @@
 /// quasi-static test shares (equilibrium tolerances, R_min for the servo speed cap).
 #pragma once
 #include <hfdem/boundary/servo.hpp>
+#include <hfdem/experiment/history.hpp>
 #include <hfdem/core/error.hpp>
 #include <hfdem/model/simulation.hpp>
 #include <hfdem/specimen/genesis.hpp>
@@ -66,6 +67,33 @@ template <class M>
 specimen::stage_report relax(simulation<M>& sim, const specimen::rectangle_vessel& v,
                              const specimen::genesis_params& eq, std::uint64_t cycles) {
   return specimen::equilibrate(sim, v, eq, cycles, eq.stress_tolerance, [](const simulation<M>&) {});
+}
+
+/// \brief The continuous loading loop shared by the displacement-driven tests: each cycle
+/// `drive(speed)` sets the loading speed [m per unit time] of each moving end (half of the
+/// rate × `length`), the simulation steps, every record_interval cycles `sample(k)` is added to
+/// `out.history`, and the loop stops after the post-peak drop, at the strain cap or at
+/// max_steps (out.reason). Returns the cycles run.
+template <class M, class P, class Out, class Drive, class Sample>
+std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double length, Drive&& drive, Sample&& sample) {
+  std::uint64_t k = 0;
+  while (k < p.stop.max_steps) {
+    const double dt = double(sim.dt > 0 ? sim.dt : 1);
+    drive(0.5 * length * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt);  // each end moves half
+    sim.step();
+    ++k;
+    if (k % p.stop.record_interval != 0) continue;
+    out.history.add(sample(k));
+    if (out.history.dropped(p.stop)) {
+      out.reason = stop_reason::post_peak_drop;
+      break;
+    }
+    if (out.history.samples.back().axial_strain >= p.stop.max_strain) {
+      out.reason = stop_reason::strain_cap;
+      break;
+    }
+  }
+  return k;
 }
 
 }  // namespace hfdem::experiment
