@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   std::string sample = "mortar", out, resolution = "coarse", aperture_file;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   std::uint64_t seed = 1, mech = 20, vtk_every = 25;
-  double pstep = 0.1e6, ufr = 1e-2, omega = 0.5;
+  double pstep = 0.1e6, ufr = 1e-2, omega = 0.25;  // 0.25: sandstone1.2 diverged with 0.5 (docs/validation.md)
   bool quiet = false, dry = false;
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
   app.add_option("--out", out, "output directory")->required();
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   app.add_option("--tensile-strength", tensile, "T for the classical criteria [Pa] (default: the material's)");
   app.add_option("--mech-steps", mech, "minimum mechanical steps per flow step");
   app.add_option("--ufr", ufr, "network force ratio that ends the mechanical sub-steps");
-  app.add_option("--relaxation", omega, "omega of the relaxed pressure forces, (0, 1]");
+  app.add_option("--relaxation", omega, "omega of the relaxed pressure forces, (0, 1] (default 0.25; the library default is 0.5)");
   app.add_option("--pressure-step", pstep, "target wellbore pressure change per flow step [Pa]");
   app.add_option("--vtk-every", vtk_every, "VTK snapshot every N flow steps (0: none)");
   app.add_option("--seed", seed, "packing seed");

@@ -55,9 +55,11 @@
 /// (k_f c = fluid over mechanical stiffness); the equilibrium is unchanged and the forces lag
 /// the pressure by about dt_f / omega. omega = 1 is the plain staggered scheme.
 ///
-/// Stop: when a crack lies within `boundary_margin` R_max of a side of the box (the fracture
-/// reached the boundary), the run continues for `post_reach_fraction` of the elapsed time (the
-/// stabilised pressure), or it ends at max_time / max_flow_steps.
+/// Stop: when a crack that broke after the first crack at the hole (wellbore wall or notch tip,
+/// within r_w + notch length + 2 R_max of the centre) lies within `boundary_margin`
+/// R_max of a side of the box (the fracture reached the boundary), the run continues for
+/// `post_reach_fraction` of the elapsed time (the stabilised pressure), or it ends at max_time /
+/// max_flow_steps.
 #pragma once
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/core/error.hpp>
@@ -282,6 +284,7 @@ class hydraulic_fracture {
     std::vector<double> vol_old(net.volumes().begin(), net.volumes().end());
     hf_record rec;
     reached_time_ = -1;
+    first_wb_crack_ = npos;
     const auto box0 = specimen::box_of(sim_, vessel_);
     for (std::uint64_t n = 0; n < p_.max_flow_steps; ++n) {
       // quasi-static mechanics under the frozen pressure forces (MODEL.md §8.8)
@@ -333,7 +336,19 @@ class hydraulic_fracture {
       records_.push_back(rec);
       observer(*this, rec);
       // reached a side?
-      if (reached_time_ < 0 && crack_near_boundary(box0)) reached_time_ = rec.time;
+      // only cracks after the first wellbore break count: a lone bond breaking at a loaded
+      // side before initiation is not the fracture reaching it (seen in the 15 cm R3b runs)
+      // (a crack at the wellbore wall, or at the tip of a notch, which is part of the hole)
+      if (first_wb_crack_ == npos) {
+        const auto& ev = sim_.cracks.events;
+        const double reach = r_w_ + (std::isfinite(notch_length_) ? notch_length_ : 0.0) + 2 * r_max_;
+        for (std::size_t k = 0; k < ev.size() && first_wb_crack_ == npos; ++k) {
+          const double dx = double(ev[k].position[0]) - centre_.x, dy = double(ev[k].position[1]) - centre_.y;
+          if (std::hypot(dx, dy) <= reach) first_wb_crack_ = k;
+        }
+      }
+      if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, first_wb_crack_))
+        reached_time_ = rec.time;
       if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction)) break;
       if (rec.time >= t_cap) break;
       // next flow step (file comment)
@@ -445,9 +460,11 @@ class hydraulic_fracture {
       rec.front[k] = g.wing[k].cracks ? analysis::fluid_front(wet, centre_, g.wing[k].azimuth, 2 * r_max_) : 0.0;
     }
   }
-  bool crack_near_boundary(const specimen::vessel_box& b) const {
+  bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
     const double m = p_.boundary_margin * r_max_;
-    for (const auto& e : sim_.cracks.events) {
+    const auto& ev = sim_.cracks.events;
+    for (std::size_t k = from; k < ev.size(); ++k) {
+      const auto& e = ev[k];
       const double x = double(e.position[0]), y = double(e.position[1]);
       if (x - b.x0 < m || b.x1 - x < m || y - b.y0 < m || b.y1 - y < m) return true;
     }
@@ -475,6 +492,8 @@ class hydraulic_fracture {
   analysis::point2 centre_{};
   double r_w_ = 0, r_max_ = 0, notch_angle_ = std::numeric_limits<double>::quiet_NaN(), notch_length_ = 0;
   double last_vw_ = 0, dt_ramp_ = 0, reached_time_ = -1;
+  static constexpr std::size_t npos = std::size_t(-1);
+  std::size_t first_wb_crack_ = npos;  ///< crack index from which the boundary test looks
   bool built_ = false;
 };
 

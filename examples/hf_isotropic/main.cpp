@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+// hf_isotropic (SPEC.md §4, R3b): breakdown pressure of a mortar specimen (15 cm, 1 cm wellbore)
+// under isotropic stress, one run per (stress, notch set) with experiment/hydraulic_fracture.hpp,
+// and the least-squares line P_b = a + b sigma; the intercept a is the hydraulic-fracturing
+// tensile strength.
+//
+//   build/examples/hf_isotropic --out DIR [--stresses 0,6.89e6,13.79e6] [--notches 0,45]
+//       [--resolution coarse|spec] [--seed N] [--relaxation w] [--quiet]
+//
+// Notches: SPEC R3b asks for two pairs (0°/90° and ±45°). The experiment installs one notch
+// line through the wellbore (two wings, one direction), so the "0/90" set is run as a single
+// notch at 0° and the "±45" set as a single notch at 45°; under isotropic stress the direction
+// only changes which packing the notch meets. Open wellbore length: 4 cm (as the R3 mortar;
+// R3b gives none). Writes DIR/summary.json, DIR/run_<stress>MPa_<notch>deg.csv (pressure-time)
+// and DIR/breakdown_vs_stress.png (tools/hf_isotropic_plot.py).
+#include <CLI/CLI.hpp>
+
+#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem/io/csv.hpp>
+#include <hfdem/io/json.hpp>
+#include <hfdem/io/pictures.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace hfdem;
+namespace ex = hfdem::experiment;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct line_fit {
+  double slope = 0, intercept = 0, r2 = 0;
+};
+
+// Ordinary least squares y = intercept + slope x; R^2 = 1 - SS_res / SS_tot.
+line_fit least_squares(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = double(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  line_fit f;
+  const double den = n * sxx - sx * sx;
+  if (x.size() < 2 || !(std::abs(den) > 0)) return {std::nan(""), std::nan(""), std::nan("")};
+  f.slope = (n * sxy - sx * sy) / den;
+  f.intercept = (sy - f.slope * sx) / n;
+  double ss_res = 0, ss_tot = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double r = y[i] - (f.intercept + f.slope * x[i]), d = y[i] - sy / n;
+    ss_res += r * r;
+    ss_tot += d * d;
+  }
+  f.r2 = ss_tot > 0 ? 1 - ss_res / ss_tot : std::nan("");
+  return f;
+}
+
+io::json_value fit_json(const line_fit& f) {
+  io::json_value j = io::json_value::object();
+  j["slope"] = f.slope;
+  j["intercept_MPa"] = f.intercept;
+  j["hf_tensile_strength_MPa"] = f.intercept;
+  j["r_squared"] = f.r2;
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"SPEC R3b: mortar breakdown pressure against isotropic stress (hydraulic-fracturing tensile strength)"};
+  std::string out, resolution = "coarse";
+  std::vector<double> stresses{0.0, 6.89e6, 13.79e6}, notches{0.0, 45.0};
+  std::uint64_t seed = 1;
+  double omega = 0.25;  // as examples/hydraulic_fracture (docs/validation.md)
+  bool quiet = false;
+  app.add_option("--out", out, "output directory")->required();
+  app.add_option("--stresses", stresses, "isotropic stresses [Pa]")->delimiter(',');
+  app.add_option("--notches", notches, "notch directions [deg] (0: the 0/90 set, 45: the ±45 set)")->delimiter(',');
+  app.add_option("--resolution", resolution, "coarse (default) or spec (R_min 0.3 mm)");
+  app.add_option("--seed", seed, "packing seed");
+  app.add_option("--relaxation", omega, "omega of the relaxed pressure forces, (0, 1] (default 0.25)");
+  app.add_flag("--quiet,-q", quiet, "no progress output");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    fs::create_directories(out);
+    const ex::hf_sample mortar = ex::hf_sample_by_name("mortar");
+    io::json_value runs = io::json_value::array();
+    std::vector<double> xs, ys;
+    std::vector<std::vector<double>> xn(notches.size()), yn(notches.size());
+    const auto t_all = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < notches.size(); ++k)
+      for (double s : stresses) {
+        const auto t0 = std::chrono::steady_clock::now();
+        ex::hf_params p{.sample = mortar, .seed = seed};
+        p.sample.name = "mortar_isotropic";
+        p.sample.side = 0.15;               // SPEC.md §4 R3b
+        p.sample.wellbore_diameter = 0.01;  // SPEC.md §4 R3b
+        p.sample.sigma_H = p.sample.sigma_h = s;
+        p.notch_angle_deg = notches[k];
+        p.r_min = ex::hf_r_min(ex::hf_resolution_by_name(resolution), p.sample.side);
+        p.force_relaxation = omega;
+        ex::hydraulic_fracture hf(p);
+        hf.build();
+        hf.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
+        // breakdown = maximum wellbore pressure (MODEL.md §9) up to the fracture reaching a side
+        const auto& rec = hf.records();
+        char name[64];
+        std::snprintf(name, sizeof name, "run_%.2fMPa_%.0fdeg.csv", s / 1e6, notches[k]);
+        io::csv_writer w((fs::path(out) / name).string(), {"time_s", "wellbore_pressure_MPa", "cracks"});
+        double pb = 0, tb = 0;
+        for (const auto& r : rec) {
+          w.row(r.time, r.pressure / 1e6, double(r.cracks));
+          if ((hf.reached_time() < 0 || r.time <= hf.reached_time()) && r.pressure > pb) {
+            pb = r.pressure;
+            tb = r.time;
+          }
+        }
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        io::json_value j = io::json_value::object();
+        j["stress_MPa"] = s / 1e6;
+        j["notch_deg"] = notches[k];
+        j["breakdown_pressure_MPa"] = pb / 1e6;
+        j["breakdown_time_s"] = tb;
+        j["cracks"] = double(hf.sim().cracks.events.size());
+        j["reached_boundary_time_s"] = hf.reached_time();
+        j["particles"] = double(hf.sim().particles.size());
+        j["csv"] = std::string(name);
+        j["wall_time_s"] = wall;
+        runs.push_back(j);
+        xs.push_back(s / 1e6);
+        ys.push_back(pb / 1e6);
+        xn[k].push_back(s / 1e6);
+        yn[k].push_back(pb / 1e6);
+        if (!quiet)
+          std::fprintf(stderr, "  stress %.2f MPa, notch %.0f deg: breakdown %.3f MPa at %.4g s, %zu cracks, %.1f s\n",
+                       s / 1e6, notches[k], pb / 1e6, tb, hf.sim().cracks.events.size(), wall);
+      }
+    io::json_value j = io::json_value::object();
+    j["series"] = std::string("SPEC R3b: mortar, 15 cm, 1 cm wellbore, isotropic stress, open length 4 cm");
+    j["resolution"] = resolution;
+    j["seed"] = double(seed);
+    j["notch_note"] = std::string("one notch line (two wings) per run: 0 deg stands for the 0/90 pair, 45 for +-45");
+    j["runs"] = runs;
+    j["fit"] = fit_json(least_squares(xs, ys));  // all runs
+    io::json_value per = io::json_value::object();
+    for (std::size_t k = 0; k < notches.size(); ++k) {
+      char key[32];
+      std::snprintf(key, sizeof key, "notch_%.0f_deg", notches[k]);
+      per[key] = fit_json(least_squares(xn[k], yn[k]));
+    }
+    j["fit_per_notch"] = per;
+    j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+    io::write_json_atomic(out + "/summary.json", j);
+    io::make_picture({(fs::path(out) / "summary.json").string(), "--out", (fs::path(out) / "breakdown_vs_stress.png").string()},
+                     {.script = std::string(HFDEM_SOURCE_DIR) + "/tools/hf_isotropic_plot.py", .quiet = quiet});
+    const auto f = least_squares(xs, ys);
+    std::printf("hf_isotropic: P_b = %.3f MPa + %.3f sigma (R^2 = %.3f), %zu runs\n", f.intercept, f.slope, f.r2, xs.size());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hf_isotropic: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
