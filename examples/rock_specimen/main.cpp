@@ -12,7 +12,6 @@
 #include <hfdem/io/simulation_output.hpp>
 #include <hfdem/specimen/genesis.hpp>
 
-#include "particles_vtk.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -86,7 +85,7 @@ int main(int argc, char** argv) {
     j["wall_time_genesis_s"] = t_genesis;
     j["wall_time_s"] = wall_time;
     io::write_json_atomic(out + "/summary.json", j);
-    examples::write_particles_vtp(sim, out + "/specimen.vtp");
+    io::particles_polydata(sim).write(out + "/specimen.vtp");  // the same layer as the series' particles
     io::vtk_series series(out);  // particles, contacts/bonds and walls, one .pvd per layer
     series.write(sim, 0.0);
     io::write_picture_csvs(sim, out);
