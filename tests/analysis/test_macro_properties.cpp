@@ -2,6 +2,7 @@
 // Tests of analysis/macro_properties.hpp on synthetic curves with known moduli, exact
 // Mohr–Coulomb data, the tensile-strength formulas and input validation.
 #include <doctest/doctest.h>
+#include "support/invalid_input.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -36,10 +37,7 @@ curve synthetic(double stress_noise, double strain_noise, std::uint64_t seed) {
   return c;
 }
 
-template <class F> std::string message_of(F&& f) {
-  try { f(); } catch (const hfdem::invalid_parameter& e) { return e.what(); }
-  return "no throw";
-}
+using hfdem::test::message_of;
 }  // namespace
 
 TEST_CASE("peak stress and elastic moduli on a noise-free bilinear curve") {

@@ -4,6 +4,7 @@
 // rate changes the mean UCS by < 3 %), a direct tension and a Brazilian run against the
 // quantities they must satisfy by construction, and bad inputs (params, target files).
 #include <doctest/doctest.h>
+#include "support/invalid_input.hpp"
 
 #include <hfdem/analysis/macro_properties.hpp>
 #include <hfdem/experiment/brazilian_test.hpp>
@@ -25,15 +26,7 @@ using namespace hfdem::experiment;
 
 namespace {
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const invalid_parameter& e) {
-    return e.what();
-  }
-  return "(no invalid_parameter thrown)";
-}
+using test::message_of;
 
 /// One OpenMP thread while a small specimen runs (parallel regions cost more than they save
 /// at 1 500 discs on a loaded machine); results do not depend on the thread count.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Specimen generation (MODEL.md §6): materials table, radii, genesis, wellbore, notch, bad input.
 #include <doctest/doctest.h>
+#include "support/invalid_input.hpp"
 
 #include <hfdem/specimen/genesis.hpp>
 #include <hfdem/specimen/joints.hpp>
@@ -16,15 +17,7 @@ using namespace hfdem::specimen;
 
 namespace {
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const invalid_parameter& e) {
-    return e.what();
-  }
-  return "(no invalid_parameter thrown)";
-}
+using test::message_of;
 
 /// One small specimen (10 mm x 20 mm, R_min 0.3 mm, about 330 discs), generated once.
 struct small_specimen {

@@ -29,6 +29,17 @@ void throws_named(F&& f, const std::string& name, const std::string& value) {
   CHECK(thrown);
 }
 
+/// The message of the invalid_parameter f() throws, or "(no invalid_parameter thrown)".
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const invalid_parameter& e) {
+    return e.what();
+  }
+  return "(no invalid_parameter thrown)";
+}
+
 /// p.validate() throws invalid_parameter naming `name` with `value`.
 template <class P>
 void rejects(const P& p, const std::string& name, const std::string& value) {
