@@ -4,7 +4,8 @@
 /// of the simulation, the flow_state, the solver and the fluid clock, and writes the pressure
 /// forces into sim.particles.applied_force.
 ///
-/// Construction (once; the topology is then frozen, MODEL.md §8.1 "pipes persist"):
+/// Construction (once; the topology is then frozen, MODEL.md §8.1 "pipes persist", unless
+/// `reidentify` is on):
 ///  * graph edges = disc–disc contacts that are bonded (contact_law::intact) or touching within
 ///    `gap_tolerance`, and not flagged contact_replaced, plus every smooth-joint contact
 ///    (sim.joints, pipe class natural_fracture); ball–wall contacts are not edges;
@@ -20,6 +21,23 @@
 /// conductance by the cubic law (§8.4), one solver step (§8.4, the Solver policy), pressure
 /// forces (§8.6) written into applied_force: the coupling keeps the fluid part it added last
 /// time and replaces it, so other applied forces are left alone.
+///
+/// Re-identification (option `reidentify`, off by default; docs/flow.md): whenever the geometry
+/// is recomputed, the disc–disc contacts that are not graph edges are scanned (one squared
+/// distance each, no allocation); a contact within gap_tolerance whose centre segment is a chord
+/// of one domain's polygon splits that face (domain_network::find_face_split / split_face, only
+/// that face changes). Both parts keep the parent's pressure; the parent's previous volume
+/// (last_volume) and source are shared in proportion to the parts' current volumes, so the
+/// fluid content V (1 + P / K) is split, not created, and the mass ledger stays exact. The new
+/// pipe's contact is pinned; the implicit solver re-analyses its pattern. A new contact that
+/// closes no loop inside one domain (a floater touching a disc, a contact on the outer boundary
+/// or with an island, a contact joining two components) is left out of the graph and counted
+/// (reidentify_stats::skipped); it is not looked at again.
+///
+/// Volume-change limit (option `max_volume_change` = f > 0, MODEL.md §8.7; off by default):
+/// per flow step the mechanical volume change booked in eq. (4-5) for a free domain is clamped
+/// to |dV| <= f V; the rest is carried to the following steps (last_volume keeps it), so all of
+/// it enters eventually and the ledger stays exact. volume_limit() reports how often.
 ///
 /// Schedules (a runtime variant, chosen once, outside every per-contact loop; MODEL.md §8.8):
 ///  * lock_step: one mechanical step, then one flow step of the same (mechanical) dt;
@@ -41,7 +59,9 @@
 /// Checkpoints (issue 3 item 5, docs/outputs.md): save() adds "flow.*" sections to an
 /// io::save_checkpoint; load(), or the restore constructor, continues bit-identically. The
 /// network is rebuilt from its construction inputs (kept in built_x_ / built_r_), never from
-/// the contacts at restart time.
+/// the contacts at restart time, and the recorded face splits are replayed. The sections of
+/// the options above ("flow.options", "flow.net.splits", "flow.reid.*") are optional: a
+/// checkpoint without them loads with both options off (same section version 1).
 #pragma once
 #include <hfdem/contact/concepts.hpp>
 #include <hfdem/core/error.hpp>
@@ -133,6 +153,10 @@ struct coupling_params {
   S wellbore_rate = 0;              ///< Q_src of the wellbore domain [m^3/s] per thickness t (production < 0)
   std::optional<S> wellbore_pressure{};  ///< hold the wellbore at this pressure [Pa] instead of a rate
   S max_flow_dt = std::numeric_limits<S>::infinity();  ///< upper bound of an automatic flow step [s], > 0
+  /// Split a domain when a new contact closes a loop across it (file comment, docs/flow.md).
+  bool reidentify = false;
+  /// |dV|/V booked per flow step [-], >= 0; 0 = no limit (MODEL.md §8.7, file comment).
+  S max_volume_change = 0;
 
   void validate() const {
     fluid.validate();
@@ -149,7 +173,23 @@ struct coupling_params {
     require_finite("wellbore_rate", double(wellbore_rate));
     if (wellbore_pressure) require_finite("wellbore_pressure", double(*wellbore_pressure));
     if (!(max_flow_dt > 0)) throw_invalid("max_flow_dt", double(max_flow_dt), "(0, inf]");
+    require_non_negative("max_volume_change", double(max_volume_change));
   }
+};
+
+/// Counters of the re-identification option.
+struct reidentify_stats {
+  std::uint64_t splits = 0;   ///< domains split by a new contact
+  std::uint64_t skipped = 0;  ///< new contacts that closed no loop inside one domain (not edges)
+};
+
+/// Counters of the |dV|/V limit (MODEL.md §8.7).
+template <Scalar S = double>
+struct volume_limit_stats {
+  std::uint64_t clamped = 0;       ///< domain-steps whose booked dV was clamped, cumulative
+  std::uint64_t last_clamped = 0;  ///< domains clamped in the last flow step
+  S last_max_ratio = 0;            ///< largest |dV|/V (before clamping, carried part included) in the last step [-]
+  S pending = 0;                   ///< sum over free domains of |dV| not yet booked after the last step [m^3]
 };
 
 /// Where a graph edge reads its contact data.
@@ -274,6 +314,10 @@ class coupled_flow {
   /// Reservoir id of a side, or -1 when closed.
   int reservoir_of(int side /*0 left, 1 right, 2 bottom, 3 top*/) const { return side_res_[side]; }
   std::size_t wellbore() const { return net_.wellbore(); }
+  /// Re-identification counters (zero when the option is off).
+  const reidentify_stats& reidentification() const { return reid_; }
+  /// |dV|/V limit counters (zero when the option is off).
+  const volume_limit_stats<S>& volume_limit() const { return vlim_; }
 
   /// Holds every domain whose centroid satisfies pred(centroid) at `pressure` [Pa]; returns
   /// how many (MODEL.md §8.5, e.g. the radial test: centroid beyond R_e).
@@ -361,7 +405,10 @@ class coupled_flow {
   S flow_step(S dt) {
     require_positive("dt", double(dt));
     prepare();
+    const bool limit = p_.max_volume_change > 0;
+    if (limit) clamp_volume_change();
     solver_.step(net_, state_, dt);
+    if (limit) carry_volume_change();
     flow_time_ += dt;
     ++flow_steps_;
     if (p_.apply_forces) write_forces();
@@ -388,6 +435,7 @@ class coupled_flow {
     const auto x = positions();
     const auto r = radii();
     net_.update_volumes(x, r);                                        // MODEL.md §8.2
+    if (p_.reidentify) reidentify(x, r);
     fill_aperture_inputs(x, r);
     update_conductances<Law, cubic_law, S>(net_, state_, lp_, std::span<const aperture_input<S>>(per_edge_), x, r,
                                            p_.length_rule);           // MODEL.md §8.3–§8.4
@@ -418,6 +466,7 @@ class coupled_flow {
       }
     }
     seen_rebuild_ = sim_.rebuild_count;
+    if (p_.reidentify) mark_contacts();
   }
 
   // ---- checkpoint / restart (issue 3 item 5) ---------------------------------------------
@@ -434,12 +483,14 @@ class coupled_flow {
     if constexpr (std::is_trivially_copyable_v<law_params>) w.put_scalar("flow.law_params", lp_);
     const auto* sc = std::get_if<sub_cycled>(&schedule_);
     w.put("flow.schedule", std::vector<std::uint64_t>{std::uint64_t(schedule_.index()), sc ? sc->n_mech : 1});
-    // network inputs
+    w.put("flow.options", std::vector<double>{p_.reidentify ? 1.0 : 0.0, double(p_.max_volume_change)});
+    // network inputs (the construction edges; split edges are replayed from flow.net.splits)
+    const std::size_t ne0 = net_.num_built_edges();
     std::vector<std::uint64_t> ed;
-    ed.reserve(2 * net_.num_edges());
-    for (const edge& e : net_.edges()) ed.insert(ed.end(), {std::uint64_t(e.i), std::uint64_t(e.j)});
+    ed.reserve(2 * ne0);
+    for (const edge& e : net_.edges().first(ne0)) ed.insert(ed.end(), {std::uint64_t(e.i), std::uint64_t(e.j)});
     w.put("flow.net.edges", ed);
-    std::vector<std::uint8_t> src(source_.size());
+    std::vector<std::uint8_t> src(ne0);
     for (std::size_t e = 0; e < src.size(); ++e) src[e] = std::uint8_t(source_[e]);
     w.put("flow.net.source", src);
     w.put("flow.net.side_reservoir", std::vector<std::int32_t>(std::begin(side_res_), std::end(side_res_)));
@@ -450,6 +501,19 @@ class coupled_flow {
     w.put("flow.net.counts", network_counts());
     w.put_scalar("flow.net.min_volume", net_.min_volume());
     w.put("flow.net.volumes", net_.volumes());
+    std::vector<std::uint64_t> sp;   // per split: i, j, face, at_i, at_j, wellbore_moves, #faces, faces, #floaters, floaters
+    for (const face_split& f : net_.splits()) {
+      sp.insert(sp.end(), {f.i, f.j, f.face, f.at_i, f.at_j, std::uint64_t(f.wellbore_moves), f.moved_faces.size()});
+      sp.insert(sp.end(), f.moved_faces.begin(), f.moved_faces.end());
+      sp.push_back(f.moved_floaters.size());
+      sp.insert(sp.end(), f.moved_floaters.begin(), f.moved_floaters.end());
+    }
+    w.put("flow.net.splits", sp);
+    std::vector<std::uint64_t> rej;
+    for (const auto& k : rejected_) rej.insert(rej.end(), {k.i, k.j});
+    w.put("flow.reid.rejected", rej);
+    w.put("flow.reid.counters", std::vector<std::uint64_t>{reid_.splits, reid_.skipped, vlim_.clamped, vlim_.last_clamped});
+    w.put("flow.reid.volume_limit", std::vector<S>{vlim_.last_max_ratio, vlim_.pending});
     // flow state
     w.put("flow.state.fluid", fluid_values(state_.fluid));
     w.put("flow.state.pressure", state_.pressure);
@@ -499,6 +563,12 @@ class coupled_flow {
     if (sch[0] == 0) schedule_ = lock_step{};
     else if (sch[0] == 1) schedule_ = sub_cycled{sch[1]};
     else schedule_ = flow_only{};
+    if (r.has("flow.options")) {
+      const auto o = r.get<double>("flow.options");
+      if (o.size() != 2) refuse(r, "bad 'flow.options'");
+      p_.reidentify = o[0] != 0;
+      p_.max_volume_change = S(o[1]);
+    }
     try {
       p_.validate();
       lp_.validate();
@@ -535,6 +605,7 @@ class coupled_flow {
     } catch (const invalid_parameter& e) {
       refuse(r, std::string("its pore network cannot be rebuilt: ") + e.what());
     }
+    if (r.has("flow.net.splits")) replay_splits(r, r.get<std::uint64_t>("flow.net.splits"));
     if (network_counts() != r.get<std::uint64_t>("flow.net.counts") ||
         !same_bits(net_.min_volume(), r.get_scalar<S>("flow.net.min_volume")))
       refuse(r, "the rebuilt pore network differs from the saved one");
@@ -589,6 +660,24 @@ class coupled_flow {
     if (saved.size() != now.size()) refuse(r, "bad 'flow.net.volumes'");
     for (std::size_t d = 0; d < now.size(); ++d)
       if (!same_bits(saved[d], now[d])) geometry_valid_ = false;
+    rejected_.clear();
+    reid_ = {};
+    vlim_ = {};
+    if (r.has("flow.reid.counters")) {
+      const auto rej = r.get<std::uint64_t>("flow.reid.rejected");
+      const auto rc = r.get<std::uint64_t>("flow.reid.counters");
+      const auto vl = r.get<S>("flow.reid.volume_limit");
+      if (rej.size() % 2 != 0 || rc.size() != 4 || vl.size() != 2) refuse(r, "bad 'flow.reid' sections");
+      for (std::size_t k = 0; k + 1 < rej.size(); k += 2)
+        rejected_.push_back(search::pair_ij{std::uint32_t(rej[k]), std::uint32_t(rej[k + 1])});
+      reid_ = {rc[0], rc[1]};
+      vlim_.clamped = rc[2];
+      vlim_.last_clamped = rc[3];
+      vlim_.last_max_ratio = vl[0];
+      vlim_.pending = vl[1];
+    }
+    contact_mark_.clear();
+    if (p_.reidentify) mark_contacts();
     if constexpr (requires { solver_.reset(); }) solver_.reset();
     sim_.event_clock = &flow_time_;
   }
@@ -602,6 +691,31 @@ class coupled_flow {
     throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: coupled_flow: " + why);
   }
   static bool same_bits(S a, S b) { return std::memcmp(&a, &b, sizeof(S)) == 0; }
+  // Re-applies the recorded face splits (topology only) to the rebuilt network.
+  void replay_splits(const io::archive_reader& r, const std::vector<std::uint64_t>& sp) {
+    std::size_t k = 0;
+    auto next = [&] {
+      if (k >= sp.size()) refuse(r, "truncated 'flow.net.splits'");
+      return std::size_t(sp[k++]);
+    };
+    while (k < sp.size()) {
+      face_split f;
+      f.i = next();
+      f.j = next();
+      f.face = next();
+      f.at_i = next();
+      f.at_j = next();
+      f.wellbore_moves = next() != 0;
+      for (std::size_t n = next(); n > 0; --n) f.moved_faces.push_back(next());
+      for (std::size_t n = next(); n > 0; --n) f.moved_floaters.push_back(next());
+      try {
+        net_.split_face(f);
+      } catch (const invalid_parameter& e) {
+        refuse(r, std::string("a recorded face split does not fit the rebuilt network: ") + e.what());
+      }
+      source_.push_back(edge_source::contact);
+    }
+  }
   std::vector<std::uint64_t> network_counts() const {
     return {net_.num_discs(), net_.num_edges(), net_.num_domains(), net_.num_pipes(), net_.num_reservoirs(),
             std::uint64_t(net_.wellbore())};
@@ -758,6 +872,132 @@ class coupled_flow {
     }
   }
 
+  // ---- re-identification (file comment) --------------------------------------------------
+  // contact_mark_[c]: 1 = the contact of a graph edge, 2 = a new contact already skipped.
+  void mark_contacts() {
+    contact_mark_.assign(sim_.contacts.size(), 0);
+    for (std::size_t e = 0; e < edge_contact_.size(); ++e)
+      if (source_[e] == edge_source::contact && edge_contact_[e] != absent) contact_mark_[edge_contact_[e]] = 1;
+    for (const search::pair_ij& k : rejected_) {
+      const std::size_t c = sim_.contacts.find(k);
+      if (c < sim_.contacts.size()) contact_mark_[c] = 2;
+    }
+  }
+
+  void reidentify(std::span<const vec2> x, std::span<const S> r) {
+    const auto& ct = sim_.contacts;
+    if (contact_mark_.size() != ct.size()) mark_contacts();
+    for (std::size_t c = 0; c < ct.size(); ++c) {
+      if (contact_mark_[c] || (ct.flags[c] & contact_replaced)) continue;
+      const auto [i, j] = ct.pair[c];
+      const S reach = r[i] + r[j] + p_.gap_tolerance;
+      if ((x[j] - x[i]).squaredNorm() > reach * reach) continue;
+      new_contact(c, x, r);
+    }
+  }
+
+  void new_contact(std::size_t c, std::span<const vec2> x, std::span<const S> r) {
+    const auto key = sim_.contacts.pair[c];
+    const auto rec = net_.find_face_split(key.i, key.j, x);
+    if (!rec) {
+      rejected_.insert(std::lower_bound(rejected_.begin(), rejected_.end(), key, pair_less), key);
+      contact_mark_[c] = 2;
+      ++reid_.skipped;
+      return;
+    }
+    const std::size_t d = net_.face_domain(rec->face), wb = net_.wellbore(), np0 = net_.num_pipes();
+    const std::size_t d2 = apply_split(*rec);
+    edge_contact_.back() = c;
+    contact_mark_[c] = 1;
+    for (std::size_t k = np0; k < net_.num_pipes(); ++k) {   // pipes persist (MODEL.md §8.1)
+      const network_pipe& q = net_.pipes()[k];
+      if (source_[q.edge] == edge_source::contact)
+        sim_.pin_contact(std::uint32_t(std::min(q.i, q.j)), std::uint32_t(std::max(q.i, q.j)));
+    }
+    share_split(d, d2, wb, x, r);
+    ++reid_.splits;
+  }
+
+  // Topology of one split and the sizes of everything indexed by edge, pipe or domain; the
+  // new domain starts as a copy of the parent (pressure, fixed flag, last volume, source).
+  std::size_t apply_split(const face_split& rec) {
+    const std::size_t d = net_.face_domain(rec.face);
+    const std::size_t d2 = net_.split_face(rec);
+    source_.push_back(edge_source::contact);
+    edge_contact_.push_back(absent);
+    per_edge_.push_back(aperture_input<S>{});
+    auto& st = state_;
+    st.pressure.push_back(st.pressure[d]);   // the parent's pressure on both sides
+    st.fixed.push_back(st.fixed[d]);
+    st.source.push_back(st.source[d]);
+    st.last_volume.push_back(st.last_volume[d]);
+    const std::size_t np = net_.num_pipes();
+    st.aperture.resize(np, S(0));
+    st.conductance.resize(np, S(0));
+    st.flow_rate.resize(np, S(0));
+    if constexpr (requires { solver_.reset(); }) solver_.reset();   // new sparsity pattern
+    return d2;
+  }
+
+  // Mass-conserving share of the parent's previous volume and source between the two parts, in
+  // proportion to their current volumes (the pressure is unchanged); the wellbore's source goes
+  // with the part holding the wellbore point.
+  void share_split(std::size_t d, std::size_t d2, std::size_t wb_before, std::span<const vec2> x,
+                   std::span<const S> r) {
+    net_.update_volume(d, x, r);
+    net_.update_volume(d2, x, r);
+    auto& st = state_;
+    const S v1 = net_.volume(d), v2 = net_.volume(d2);
+    const S share = v1 / (v1 + v2);
+    const S last = st.last_volume[d], q = st.source[d];
+    st.last_volume[d] = last * share;
+    st.last_volume[d2] = last - st.last_volume[d];
+    if (d == wb_before) {
+      const std::size_t keep = net_.wellbore();
+      st.source[d] = keep == d ? q : S(0);
+      st.source[d2] = keep == d2 ? q : S(0);
+    } else {
+      st.source[d] = q * share;
+      st.source[d2] = q - st.source[d];
+    }
+  }
+
+  static bool pair_less(const search::pair_ij& a, const search::pair_ij& b) {
+    return a.i < b.i || (a.i == b.i && a.j < b.j);
+  }
+
+  // ---- |dV|/V limit (MODEL.md §8.7, file comment) ------------------------------------------
+  void clamp_volume_change() {
+    const std::size_t nd = net_.num_domains();
+    vl_flag_.assign(nd, 0);
+    vl_last_.resize(nd);
+    auto& st = state_;
+    const auto V = net_.volumes();
+    vlim_.last_clamped = 0;
+    vlim_.last_max_ratio = 0;
+    for (std::size_t d = 0; d < nd; ++d) {
+      if (st.fixed[d]) continue;
+      const S dv = V[d] - st.last_volume[d], cap = p_.max_volume_change * V[d];
+      vlim_.last_max_ratio = std::max(vlim_.last_max_ratio, std::abs(dv) / V[d]);
+      if (std::abs(dv) <= cap) continue;
+      const S booked = dv > 0 ? cap : -cap;
+      vl_flag_[d] = 1;
+      vl_last_[d] = st.last_volume[d] + booked;   // where last_volume stands after this step
+      st.last_volume[d] = V[d] - booked;          // the solver books V - last = booked
+      ++vlim_.last_clamped;
+    }
+    vlim_.clamped += vlim_.last_clamped;
+  }
+  void carry_volume_change() {
+    auto& st = state_;
+    const auto V = net_.volumes();
+    vlim_.pending = 0;
+    for (std::size_t d = 0; d < vl_flag_.size(); ++d) {
+      if (vl_flag_[d]) st.last_volume[d] = vl_last_[d];   // the unbooked rest waits for the next steps
+      if (!st.fixed[d]) vlim_.pending += std::abs(V[d] - st.last_volume[d]);
+    }
+  }
+
   Sim& sim_;
   params p_;
   law_params lp_;
@@ -777,6 +1017,12 @@ class coupled_flow {
   std::uint64_t prepared_at_ = 0;
   S flow_time_ = 0;
   bool geometry_valid_ = false;
+  reidentify_stats reid_{};
+  std::vector<std::uint8_t> contact_mark_;      ///< per sim.contacts entry (re-identification)
+  std::vector<search::pair_ij> rejected_;       ///< sorted new contacts that closed no loop
+  volume_limit_stats<S> vlim_{};
+  std::vector<std::uint8_t> vl_flag_;
+  std::vector<S> vl_last_;
   std::vector<vec2> built_x_;  ///< disc centres at construction [m] (checkpoint: network rebuild)
   std::vector<S> built_r_;     ///< disc radii at construction [m]
 };

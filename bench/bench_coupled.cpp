@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: MIT
+// The coupled cycle on a ~23 000-disc bonded specimen with pore-domain flow (issue 4 item 10):
+// one mechanical step, one flow step (volumes, apertures, conductances, solver, pressure
+// forces; explicit and implicit), the re-identification scan, and whole cycles of the lock-step
+// and sub-cycled schedules, all on one thread. The flow share of a cycle is flow / (mech + flow).
+// Specimen: the same triangular lattice as bench_cycle.cpp (141 x 164 discs, radii 0.97-1.0 x
+// 0.5 mm, every neighbour pair bonded, four servo walls at 1 MPa), drained on all four sides,
+// initial pore pressure 0.1 MPa, residual-closure apertures (w0 = 1 um, F0 = 1 kN), K_f = 1e7 Pa
+// (the fluid spring K_f (2R)^2 / V_d stays well below the contact stiffness, so the staggered
+// cycles stay stable for as many iterations as the benchmark takes).
+// Run: build/bench/bench_coupled --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <hfdem/core/random.hpp>
+#include <hfdem/flow/aperture/residual_closure.hpp>
+#include <hfdem/flow/coupling.hpp>
+#include <hfdem/flow/explicit_solver.hpp>
+#include <hfdem/flow/implicit_solver.hpp>
+#include <hfdem/model/simulation.hpp>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <memory>
+
+namespace {
+
+using model = hfdem::default_policies<hfdem::dim2, double>;
+using sim_t = hfdem::simulation<model>;
+using law = hfdem::flow::residual_closure;
+using explicit_flow = hfdem::flow::coupled_flow<sim_t, law, hfdem::flow::explicit_solver<double>>;
+using implicit_flow = hfdem::flow::coupled_flow<sim_t, law, hfdem::flow::implicit_solver<double>>;
+
+void one_thread() {
+#ifdef _OPENMP
+  omp_set_num_threads(1);
+#endif
+}
+
+/// The bonded specimen of bench_cycle.cpp, settled for 300 steps.
+std::unique_ptr<sim_t> specimen() {
+  one_thread();
+  auto s = std::make_unique<sim_t>();
+  s->settings.contact.contact = {.emod = 18e9, .kratio = 0.9};
+  s->settings.contact.bond = {.pb_emod = 18e9, .pb_kratio = 0.9, .pb_ten = 1e9, .pb_coh = 60e6, .pb_fa = 66};
+  s->settings.search.skin = 0.1e-3;
+  hfdem::rng g(42);
+  const double rmax = 0.5e-3, a = 2 * rmax;
+  const int nx = 141, ny = 164;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      s->particles.add({(i + 0.5 * (j % 2)) * a, j * a * std::sqrt(3.0) / 2}, rmax * hfdem::uniform(g, 0.97, 1.0), 2650);
+  const double x0 = -rmax, x1 = (nx - 0.5) * a + rmax, y0 = -rmax, y1 = (ny - 1) * a * std::sqrt(3.0) / 2 + rmax;
+  const double e = 5 * a;
+  s->add_wall(hfdem::boundary::segment<double>({x0 - e, y0}, {x1 + e, y0}, "bottom"));
+  s->add_wall(hfdem::boundary::segment<double>({x1 + e, y1}, {x0 - e, y1}, "top"));
+  s->add_wall(hfdem::boundary::segment<double>({x0, y1 + e}, {x0, y0 - e}, "left"));
+  s->add_wall(hfdem::boundary::segment<double>({x1, y0 - e}, {x1, y1 + e}, "right"));
+  const hfdem::vec<hfdem::dim2> in[4] = {{0, 1}, {0, -1}, {1, 0}, {-1, 0}};
+  for (std::size_t w = 0; w < 4; ++w) {
+    hfdem::boundary::servo<hfdem::dim2> sv;
+    sv.p = {.target_stress = 1e6, .max_velocity = 0.05};
+    sv.wall_index = w;
+    sv.inward = in[w];
+    sv.bound_a = w < 2 ? 2 : 0;
+    sv.bound_b = w < 2 ? 3 : 1;
+    s->servos.push_back(sv);
+  }
+  s->install_bonds(g, 0.04 * rmax);
+  s->run(300);
+  return s;
+}
+
+hfdem::flow::coupling_params<double> flow_params(bool reidentify) {
+  return {.fluid = {.bulk_modulus = 1e7, .viscosity = 1e-3},
+          .initial_pressure = 1e5,
+          .gap_tolerance = 1e-9,
+          .reidentify = reidentify};
+}
+const law::params aperture{.residual_aperture = 1e-6, .half_closure_force = 1e3, .tension_multiplier = 1};
+
+/// A specimen with its coupling (schedule given), built once per configuration.
+template <class Flow>
+struct rig {
+  std::unique_ptr<sim_t> sim = specimen();
+  std::unique_ptr<Flow> flow;
+  rig(hfdem::flow::coupling_schedule sch, bool reidentify) {
+    flow = std::make_unique<Flow>(*sim, flow_params(reidentify), aperture, sch);
+    flow->advance(1e-6);   // first cycle (allocations, pattern analysis) outside the timing
+  }
+};
+
+rig<explicit_flow>& explicit_lock() {
+  static rig<explicit_flow> r(hfdem::flow::lock_step{}, false);
+  return r;
+}
+rig<explicit_flow>& explicit_lock_reid() {
+  static rig<explicit_flow> r(hfdem::flow::lock_step{}, true);
+  return r;
+}
+rig<implicit_flow>& implicit_sub() {
+  static rig<implicit_flow> r(hfdem::flow::sub_cycled{.n_mech = 1}, false);
+  return r;
+}
+
+void counters(benchmark::State& state, const sim_t& sim, const hfdem::flow::domain_network<double>& net) {
+  state.counters["particles"] = double(sim.particles.size());
+  state.counters["contacts"] = double(sim.contacts.size());
+  state.counters["domains"] = double(net.num_domains());
+  state.counters["pipes"] = double(net.num_pipes());
+}
+
+void BM_mechanical_step(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  for (auto _ : state) r.sim->step();
+  counters(state, *r.sim, r.flow->network());
+}
+BENCHMARK(BM_mechanical_step)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A flow step after the discs moved: volumes, apertures, conductances, solver, forces.
+void BM_flow_step_explicit(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  const double dt = r.sim->dt;
+  for (auto _ : state) {
+    r.flow->invalidate_geometry();
+    r.flow->flow_step(dt);
+  }
+  counters(state, *r.sim, r.flow->network());
+}
+BENCHMARK(BM_flow_step_explicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_flow_step_explicit_reidentify(benchmark::State& state) {
+  auto& r = explicit_lock_reid();
+  one_thread();
+  const double dt = r.sim->dt;
+  for (auto _ : state) {
+    r.flow->invalidate_geometry();
+    r.flow->flow_step(dt);
+  }
+  counters(state, *r.sim, r.flow->network());
+  state.counters["splits"] = double(r.flow->reidentification().splits);
+  state.counters["skipped"] = double(r.flow->reidentification().skipped);
+}
+BENCHMARK(BM_flow_step_explicit_reidentify)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_flow_step_implicit(benchmark::State& state) {
+  auto& r = implicit_sub();
+  one_thread();
+  for (auto _ : state) {
+    r.flow->invalidate_geometry();
+    r.flow->flow_step(1e-4);
+  }
+  counters(state, *r.sim, r.flow->network());
+}
+BENCHMARK(BM_flow_step_implicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Parts of the explicit flow step, on copies of the coupling's network and state.
+void BM_part_volumes(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  auto net = r.flow->network();
+  const auto x = std::span<const hfdem::vec<hfdem::dim2>>(r.sim->particles.position);
+  const auto rad = std::span<const double>(r.sim->particles.radius);
+  for (auto _ : state) {
+    net.update_volumes(x, rad);
+    benchmark::DoNotOptimize(net.volumes().data());
+  }
+}
+BENCHMARK(BM_part_volumes)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_part_conductances(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  const auto& net = r.flow->network();
+  auto st = r.flow->state();
+  const auto x = std::span<const hfdem::vec<hfdem::dim2>>(r.sim->particles.position);
+  const auto rad = std::span<const double>(r.sim->particles.radius);
+  for (auto _ : state) {
+    hfdem::flow::update_conductances<law>(net, st, aperture, r.flow->aperture_inputs(), x, rad);
+    benchmark::DoNotOptimize(st.conductance.data());
+  }
+}
+BENCHMARK(BM_part_conductances)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_part_explicit_solve(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  const auto& net = r.flow->network();
+  auto st = r.flow->state();
+  hfdem::flow::explicit_solver<double> s;
+  const double dt = r.sim->dt;
+  for (auto _ : state) benchmark::DoNotOptimize(s.step(net, st, dt));
+}
+BENCHMARK(BM_part_explicit_solve)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_part_pressure_forces(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  const auto& net = r.flow->network();
+  const auto x = std::span<const hfdem::vec<hfdem::dim2>>(r.sim->particles.position);
+  const auto rad = std::span<const double>(r.sim->particles.radius);
+  std::vector<hfdem::vec<hfdem::dim2>> F(x.size(), hfdem::vec<hfdem::dim2>::Zero());
+  for (auto _ : state) {
+    hfdem::flow::add_pressure_forces<double>(net, x, rad, r.flow->state().pressure, F);
+    benchmark::DoNotOptimize(F.data());
+  }
+}
+BENCHMARK(BM_part_pressure_forces)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Whole cycles: lock_step (1 mechanical + 1 explicit flow step of the mechanical dt), and
+// sub_cycled{1} with an implicit flow step of 1e-4 s.
+void BM_cycle_lock_step_explicit(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  for (auto _ : state) r.flow->advance();
+  counters(state, *r.sim, r.flow->network());
+}
+BENCHMARK(BM_cycle_lock_step_explicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_cycle_lock_step_explicit_reidentify(benchmark::State& state) {
+  auto& r = explicit_lock_reid();
+  one_thread();
+  for (auto _ : state) r.flow->advance();
+  counters(state, *r.sim, r.flow->network());
+}
+BENCHMARK(BM_cycle_lock_step_explicit_reidentify)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_cycle_sub_cycled_implicit(benchmark::State& state) {
+  auto& r = implicit_sub();
+  one_thread();
+  for (auto _ : state) r.flow->advance(1e-4);
+  counters(state, *r.sim, r.flow->network());
+}
+BENCHMARK(BM_cycle_sub_cycled_implicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
