@@ -6,7 +6,17 @@
 // PNG pictures (stress–strain curves per test, Mohr circles with the fitted envelope).
 //   calibrate --material mortar --tests tension,ucs,biaxial,brazilian --seeds 5 --out DIR
 //             [--params fitted.toml] [--size-factor f] [--rate r] [--increment de [--hold-ufr u]]
-//             [--threads n] [--plane-strain]
+//             [--threads n] [--plane-strain] [--checkpoint-every N] [--restart DIR/checkpoint.hfdem]
+//             [--stop-after-cycles N]
+//
+// --checkpoint-every N: DIR/checkpoint.hfdem lists the generated specimens (each kept in
+// checkpoint.hfdem.seed<k>) and the finished tests with their results; a running test saves
+// its simulation and loading state to checkpoint.hfdem.job<j> every N loading cycles
+// (experiment/calibration.hpp calibration_checkpointing). --restart FILE (same options; the
+// thread count may differ) skips the finished tests, continues the running ones from their
+// last checkpoint and runs the rest: summary.json (but wall_time_s) and every CSV equal those
+// of an uninterrupted run. --stop-after-cycles N ends the process at once (exit status 3, as
+// if killed) after loading cycle N of a test: the deterministic interruption of tests/restart.
 #include <CLI/CLI.hpp>
 
 #include <hfdem/experiment/calibration.hpp>
@@ -15,7 +25,10 @@
 #include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 
+#include "checkpointing.hpp"
+
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -59,6 +72,8 @@ int main(int argc, char** argv) {
   unsigned seeds = 5, threads = 2;
   double size_factor = 1.0, rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
   bool plane_strain = false, quiet = false, fit = false;
+  std::string every, restart;
+  std::uint64_t stop_after = 0;
   app.add_option("--material", material, "lean_shale, rich_shale, sandstone1, sandstone2 or mortar");
   app.add_option("--tests", tests, "comma-separated subset of tension,ucs,biaxial,brazilian");
   app.add_option("--seeds", seeds, "number of packing seeds (1..N)");
@@ -75,6 +90,10 @@ int main(int argc, char** argv) {
   app.add_flag("--plane-strain", plane_strain, "report E and nu under plane strain (default: plane stress)");
   app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (not available yet)");
   app.add_flag("--quiet,-q", quiet, "no progress output");
+  app.add_option("--checkpoint-every", every, "checkpoint a running test every N loading cycles (DIR/checkpoint.hfdem*)");
+  app.add_option("--restart", restart, "continue the suite saved in this checkpoint (same options)");
+  app.add_option("--stop-after-cycles", stop_after,
+                 "exit at once (status 3, as if killed) after loading cycle N of a test (restart tests)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -108,9 +127,40 @@ int main(int argc, char** argv) {
     if (plane_strain) p.fit.convention = analysis::plane_convention::plane_strain;
     std::filesystem::create_directories(out + "/curves");
 
+    // checkpoints: every option that changes the results must match on restart (not --threads)
+    experiment::calibration_checkpointing ck;
+    if (!every.empty()) {
+      const auto e = example_checkpoint::parse_every(every);
+      if (e.seconds > 0)
+        throw invalid_parameter("hfdem: parameter '--checkpoint-every' = '" + every +
+                                "': calibrate checkpoints every N loading cycles (no simulated seconds)");
+      ck.every = e.steps;
+    }
+    if (!every.empty() || !restart.empty() || stop_after > 0) {
+      ck.path = restart.empty() ? out + "/checkpoint.hfdem" : restart;
+      ck.resume = !restart.empty();
+      auto num = [](double x) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.17g", x);
+        return std::string(b);
+      };
+      ck.options = "calibrate material=" + material + " params=" +
+                   (params_file.empty() ? std::string("-") : io::read_file(params_file)) + " tests=" + tests +
+                   " seeds=" + std::to_string(seeds) + " size_factor=" + num(size_factor) + " rmin=" + num(rmin) +
+                   " rate=" + num(rate) + " increment=" + num(increment) + " hold_ufr=" + num(hold_ufr);
+      if (stop_after > 0)
+        ck.after_sample = [&](const std::string& what, std::uint64_t cycles) {
+          if (cycles < stop_after) return;
+          std::fprintf(stderr, "calibrate: stopped in %s after loading cycle %llu (--stop-after-cycles); continue with "
+                       "--restart %s\n", what.c_str(), (unsigned long long)cycles, ck.path.c_str());
+          std::fflush(nullptr);
+          std::_Exit(3);
+        };
+    }
+
     const auto res = experiment::run_calibration(mat, p, [&](std::size_t done, std::size_t total, const std::string& w) {
       if (!quiet) std::fprintf(stderr, "calibrate %s: [%zu/%zu] %s\n", std::string(mat.name).c_str(), done, total, w.c_str());
-    });
+    }, ck);
 
     // CSV curves.
     std::vector<std::string> ucs_csv, tension_csv, brazilian_csv, biaxial_csv, ucs_lab, biax_lab;

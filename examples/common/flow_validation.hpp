@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// \file Shared pieces of the two SPEC §3 (R2) flow-validation examples: the command line
 /// (--out DIR, --scheme explicit|implicit, --quiet, --checkpoint-every N[s], --restart FILE),
-/// checkpoint / restart helpers (io/coupled_checkpoint.hpp), a rigid square disc packing as a
-/// simulation, the step-time schedule for the implicit solver, error norms, the domain VTK file
-/// and the profile pictures (tools/flow_profiles.py).
+/// checkpoint / restart helpers (io/coupled_checkpoint.hpp, checkpointing.hpp), a rigid square
+/// disc packing as a simulation, the step-time schedule for the implicit solver, error norms,
+/// the domain VTK file and the profile pictures (tools/flow_profiles.py).
 #pragma once
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/io/coupled_checkpoint.hpp>
@@ -13,6 +13,8 @@
 #include <hfdem/io/flow_output.hpp>
 #include <hfdem/io/vtk.hpp>
 #include <hfdem/model/simulation.hpp>
+
+#include "checkpointing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,8 +41,7 @@ struct options {
   std::string out = "flow_out";
   std::string scheme = "implicit";
   bool quiet = false;
-  std::uint64_t checkpoint_steps = 0;   ///< --checkpoint-every N: every N flow steps (0: never)
-  double checkpoint_seconds = 0;        ///< --checkpoint-every Ts: every T simulated (fluid) seconds
+  example_checkpoint::every checkpoint;  ///< --checkpoint-every N (flow steps) or Ts (fluid seconds)
   std::string restart;                  ///< --restart FILE: continue from this checkpoint
 };
 
@@ -63,17 +64,12 @@ inline options parse(int argc, char** argv, const char* name) {
     else if (s == "--quiet") o.quiet = true;
     else if (s == "--restart") o.restart = value();
     else if (s == "--checkpoint-every") {
-      const std::string v = value();
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      const bool seconds = end && std::string(end) == "s";
-      if (!(x > 0) || (!seconds && (*end != '\0' || x != std::floor(x)))) {
-        std::fprintf(stderr, "%s: --checkpoint-every needs N (flow steps, > 0) or Ts (simulated seconds), not '%s'\n",
-                     name, v.c_str());
+      try {
+        o.checkpoint = example_checkpoint::parse_every(value());
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
         std::exit(2);
       }
-      if (seconds) o.checkpoint_seconds = x;
-      else o.checkpoint_steps = std::uint64_t(x);
     }
     else if (s == "--help" || s == "-h") {
       std::printf("usage: %s [--out DIR] [--scheme explicit|implicit] [--quiet] [--checkpoint-every N|Ts]\n"
@@ -92,27 +88,9 @@ inline options parse(int argc, char** argv, const char* name) {
   return o;
 }
 
-/// When a run writes its next checkpoint: every N flow steps, or each time the fluid clock
-/// passes a multiple of T seconds (recomputed from the clock after a restart).
-struct checkpoint_schedule {
-  std::uint64_t every_steps = 0;
-  double every_seconds = 0;
-  double next_t = 0;
-  explicit checkpoint_schedule(const options& o) : every_steps(o.checkpoint_steps), every_seconds(o.checkpoint_seconds) {}
-  /// Continue after a restart at fluid time t.
-  void resume(double t) {
-    if (every_seconds > 0) next_t = (std::floor(t / every_seconds) + 1) * every_seconds;
-  }
-  /// After flow step number `steps` reaching fluid time t: is a checkpoint due?
-  bool due(std::uint64_t steps, double t) {
-    if (every_steps > 0) return steps % every_steps == 0;
-    if (every_seconds > 0 && t >= next_t) {
-      resume(t);
-      return true;
-    }
-    return false;
-  }
-};
+using example_checkpoint::checkpoint_schedule;
+using example_checkpoint::csv_bytes;
+using example_checkpoint::series_csv;
 
 /// Pressure snapshots <-> one flat checkpoint section (rows of equal length).
 inline void put_snapshots(hfdem::io::archive_writer& w, const std::string& name,
@@ -139,22 +117,6 @@ inline void check_run(const hfdem::io::archive_reader& r, const std::string& exa
   if (e != example || s != scheme)
     throw hfdem::io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: written by " + e + " --scheme " + s +
                                       ", this is " + example + " --scheme " + scheme);
-}
-
-/// A CSV time series that survives restarts: a fresh run starts the file; a restart cuts it
-/// back to the `bytes` it had at the checkpoint and appends. bytes() flushes first.
-inline std::unique_ptr<hfdem::io::csv_writer> series_csv(const std::string& path, std::vector<std::string> cols,
-                                                         bool restart, std::uint64_t bytes) {
-  hfdem::io::csv_options co;
-  if (restart) {
-    std::filesystem::resize_file(path, bytes);
-    co.append = true;
-  }
-  return std::make_unique<hfdem::io::csv_writer>(path, std::move(cols), co);
-}
-inline std::uint64_t csv_bytes(hfdem::io::csv_writer& w) {
-  w.flush();
-  return std::uint64_t(std::filesystem::file_size(w.path()));
 }
 
 /// Adds one fixed disc; contacts are found by the simulation's search.

@@ -115,7 +115,7 @@ run_result run(const options& o, double Pi, bool write, std::uint64_t index, con
   std::uint64_t segment = 0, csv_at = 0;
   double segment_start = 0;
   std::size_t steps = 0;
-  checkpoint_schedule ckpt(o);
+  checkpoint_schedule ckpt(o.checkpoint);
   if (restart) {
     io::load_run_checkpoint(o.restart, sim, cf, [&](const io::archive_reader& r) {
       check_run(r, "flow_linear", o.scheme);

@@ -115,7 +115,7 @@ int run(const options& o, const extra_options& xo) {
   std::uint64_t segment = 0, csv_at = 0;
   double segment_start = 0, before = 0;
   std::size_t steps = 0;
-  checkpoint_schedule ckpt(o);
+  checkpoint_schedule ckpt(o.checkpoint);
   if (!o.restart.empty()) {
     io::load_run_checkpoint(o.restart, sim, cf, [&](const io::archive_reader& r) {
       check_run(r, "flow_radial", o.scheme);

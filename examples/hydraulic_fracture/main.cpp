@@ -5,7 +5,19 @@
 //
 //   build/examples/hydraulic_fracture --sample mortar --out DIR [--resolution coarse|spec]
 //       [--aperture DIR/aperture.toml] [--fluid-bulk-modulus Pa] [--mech-steps N] [--seed N]
-//       [--tensile-strength Pa] [--quiet]
+//       [--tensile-strength Pa] [--quiet] [--checkpoint-every N|Ts] [--restart DIR/checkpoint.hfdem]
+//       [--stop-after-steps N]
+//
+// --checkpoint-every writes DIR/checkpoint.hfdem (the previous one kept as .prev) every N flow
+// steps or each time the flow clock passes a multiple of T seconds: the whole run
+// (hydraulic_fracture::save_checkpoint: discs, contacts with their histories, bonds, joints,
+// walls and servos, pore network and flow state, crack log, the experiment's own state) and
+// the output cursors (bytes of pressure_time.csv, VTK snapshot count, the captured
+// initiation/breakdown frames, the running peak). --restart FILE (same options otherwise)
+// continues without rebuilding the specimen, and every output file and summary.json (but the
+// wall_time_* fields) equal those of an uninterrupted run. --stop-after-steps N ends the run
+// after flow step N as if it had been killed there (no summary; exit status 3): the
+// deterministic interruption of tests/restart.
 //
 // Writes DIR/summary.json, DIR/pressure_time.csv (+ pressure.csv for the picture insets),
 // DIR/pressure_time.png (initiation and breakdown marked), DIR/frames/{initiation,breakdown,end}/
@@ -23,6 +35,8 @@
 #include <hfdem/io/pictures.hpp>
 #include <hfdem/io/simulation_output.hpp>
 
+#include "checkpointing.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +48,7 @@ using namespace hfdem;
 namespace ex = hfdem::experiment;
 namespace an = hfdem::analysis;
 namespace fs = std::filesystem;
+namespace ck = example_checkpoint;
 
 namespace {
 
@@ -118,6 +133,25 @@ void write_frame(const frame& f, const ex::hydraulic_fracture& hf, const fs::pat
                    {.quiet = quiet});
 }
 
+/// A captured frame <-> checkpoint sections `name.*`.
+void put_frame(io::archive_writer& w, const std::string& name, const frame& f) {
+  w.put(name + ".values", std::vector<double>{f.set ? 1.0 : 0.0, f.time, f.pressure, double(f.cracks)});
+  const std::vector<const std::vector<double>*> cols = {&f.x, &f.y, &f.r, &f.dx, &f.dy, &f.dp};
+  for (std::size_t k = 0; k < cols.size(); ++k) w.put(name + ".col" + std::to_string(k), *cols[k]);
+}
+frame get_frame(const io::archive_reader& r, const std::string& name) {
+  frame f;
+  const auto v = r.get<double>(name + ".values");
+  if (v.size() != 4) throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: bad '" + name + "'");
+  f.set = v[0] != 0;
+  f.time = v[1];
+  f.pressure = v[2];
+  f.cracks = std::size_t(v[3]);
+  const std::vector<std::vector<double>*> cols = {&f.x, &f.y, &f.r, &f.dx, &f.dy, &f.dp};
+  for (std::size_t k = 0; k < cols.size(); ++k) *cols[k] = r.get<double>(name + ".col" + std::to_string(k));
+  return f;
+}
+
 flow::residual_closure::params read_aperture(const std::string& path) {
   const auto tbl = toml::parse_file(path);
   const auto* a = tbl["aperture"].as_table();
@@ -134,9 +168,9 @@ flow::residual_closure::params read_aperture(const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
-  std::string sample = "mortar", out, resolution = "coarse", aperture_file;
+  std::string sample = "mortar", out, resolution = "coarse", aperture_file, every, restart;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
-  std::uint64_t seed = 1, mech = 20, vtk_every = 25;
+  std::uint64_t seed = 1, mech = 20, vtk_every = 25, stop_after = 0;
   double pstep = 0.1e6, ufr = 1e-2, omega = 0.25;  // 0.25: sandstone1.2 diverged with 0.5 (docs/validation.md)
   bool quiet = false, dry = false;
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
@@ -155,6 +189,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "packing seed");
   app.add_flag("--dry-pores", dry, "dry domains are P = 0 sinks until filled (default: saturated at P = 0)");
   app.add_flag("--quiet,-q", quiet, "no progress output");
+  app.add_option("--checkpoint-every", every, "write DIR/checkpoint.hfdem every N flow steps, or every T flow seconds (Ts)");
+  app.add_option("--restart", restart, "continue from this checkpoint (same options otherwise)");
+  app.add_option("--stop-after-steps", stop_after, "stop after flow step N as if killed (exit status 3; for restart tests)");
   CLI11_PARSE(app, argc, argv);
   try {
     const auto t0 = std::chrono::steady_clock::now();
@@ -169,11 +206,32 @@ int main(int argc, char** argv) {
     p.force_relaxation = omega;
     p.dry_pores = dry;
     if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
+    const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
     ex::hydraulic_fracture hf(p);
     fs::create_directories(out);
-    hf.build();
+    // output cursors (checkpoint sections run.*); options that change the outputs must match
+    const std::string run_options = "vtk_every=" + std::to_string(vtk_every);
+    const std::string ckpt_path = out + "/checkpoint.hfdem";
+    std::uint64_t csv_at = 0, vtk_count = 0;
+    frame f_init, f_peak;
+    double pmax = 0;
+    if (restart.empty()) {
+      hf.build();
+    } else {
+      hf.restore(restart, [&](const io::archive_reader& r) {
+        ck::check_run(r, "hydraulic_fracture", run_options);
+        csv_at = r.get_scalar<std::uint64_t>("run.csv_bytes");
+        vtk_count = r.get_scalar<std::uint64_t>("run.vtk_snapshots");
+        pmax = r.get_scalar<double>("run.pmax");
+        f_init = get_frame(r, "run.frame_initiation");
+        f_peak = get_frame(r, "run.frame_breakdown");
+      });
+      if (!quiet)
+        std::fprintf(stderr, "%s: restarted from %s at flow step %llu, t = %.9g s\n", sample.c_str(), restart.c_str(),
+                     (unsigned long long)hf.flow_steps(), hf.flow().flow_time());
+    }
     const double t_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!quiet)
+    if (!quiet && restart.empty())
       std::fprintf(stderr, "%s: %zu discs, %zu domains, wellbore V = %.4g m^3 (%zu discs on its wall, %zu carved), "
                    "w0 = %.4g m, F0 = %.4g N, built in %.1f s\n", sample.c_str(),
                    hf.sim().particles.size(), hf.flow().network().num_domains(),
@@ -183,19 +241,31 @@ int main(int argc, char** argv) {
                    hf.aperture_law().matrix.residual_aperture, hf.aperture_law().matrix.half_closure_force, t_build);
 
     // ---- injection with the per-step record, frames and VTK series
-    fs::create_directories(fs::path(out) / "vtk");
-    io::vtk_series vtk(fs::path(out) / "vtk");
-    io::csv_writer csv(out + "/pressure_time.csv",
+    const bool resumed = !restart.empty();
+    ck::vtk_snapshots vtk(fs::path(out) / "vtk", resumed, vtk_count, hf.flow().flow_time());
+    const auto csv = ck::series_csv(out + "/pressure_time.csv",
                        {"time_s", "wellbore_pressure_MPa", "dt_s", "cracks", "cracks_tensile", "cracks_shear",
                         "wellbore_cracks", "mech_steps", "force_ratio", "sigma_x_MPa", "sigma_y_MPa", "injected_m3",
                         "wellbore_storage_m3", "wellbore_outflow_m3", "boundary_outflow_m3", "tip0_m", "tip1_m",
-                        "front0_m", "front1_m", "max_dV_over_V"});
-    frame f_init, f_peak;
-    double pmax = 0;
-    std::size_t n = 0;
-    vtk.write(hf.sim(), 0.0);
-    hf.inject([&](const ex::hydraulic_fracture& h, const ex::hf_record& r) {
-      csv.row(std::vector<double>{r.time, r.pressure / 1e6, r.dt, double(r.cracks), double(r.tensile),
+                        "front0_m", "front1_m", "max_dV_over_V"}, resumed, csv_at);
+    std::size_t n = hf.records().size();
+    if (!resumed) vtk.write(hf.sim(), 0.0);
+    ck::checkpoint_schedule schedule(ck_every);
+    schedule.resume(hf.flow().flow_time());
+    auto pause = [&](const ex::hydraulic_fracture&) {
+      if (ck_every.on() && schedule.due(hf.flow_steps(), hf.flow().flow_time()))
+        hf.save_checkpoint(ckpt_path, [&](io::archive_writer& w) {
+          ck::put_run(w, "hydraulic_fracture", run_options);
+          w.put_scalar("run.csv_bytes", ck::csv_bytes(*csv));
+          w.put_scalar("run.vtk_snapshots", std::uint64_t(vtk.snapshots()));
+          w.put_scalar("run.pmax", pmax);
+          put_frame(w, "run.frame_initiation", f_init);
+          put_frame(w, "run.frame_breakdown", f_peak);
+        });
+      return stop_after > 0 && hf.flow_steps() >= stop_after;
+    };
+    const bool ended = hf.inject([&](const ex::hydraulic_fracture& h, const ex::hf_record& r) {
+      csv->row(std::vector<double>{r.time, r.pressure / 1e6, r.dt, double(r.cracks), double(r.tensile),
                                   double(r.shear), double(r.wellbore_cracks), double(r.mech_steps), r.ufr,
                                   r.sigma_x / 1e6, r.sigma_y / 1e6, r.injected, r.wellbore_storage,
                                   r.wellbore_outflow, r.boundary_outflow, r.tip[0], r.tip[1], r.front[0], r.front[1],
@@ -210,9 +280,15 @@ int main(int argc, char** argv) {
       if (!quiet && n % 50 == 0)
         std::fprintf(stderr, "  step %zu  t = %.4g s  P = %.4g MPa  cracks %zu  mech %llu  ufr %.2g\n", n, r.time,
                      r.pressure / 1e6, r.cracks, (unsigned long long)r.mech_steps, r.ufr);
-    });
+    }, pause);
+    if (!ended) {
+      csv->close();
+      std::fprintf(stderr, "%s: stopped after flow step %llu (--stop-after-steps); continue with --restart %s\n",
+                   sample.c_str(), (unsigned long long)hf.flow_steps(), ckpt_path.c_str());
+      return 3;
+    }
     vtk.write(hf.sim(), hf.flow().flow_time());
-    csv.close();
+    csv->close();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double t_inject = wall - t_build;
 

@@ -6,7 +6,8 @@
 /// rate (diametral strain per cycle, speed ramped up smoothly). Recorded: axial stress
 /// = 2F/(pi D t) (the ISRM tensile stress at the centre, F = mean platen force), axial strain =
 /// platen approach / D. Stops after the peak at a set drop; the Brazilian tensile strength is
-/// the peak of the record.
+/// the peak of the record. Checkpoint / restart of the loading loop: the `loading_checkpoint`
+/// hook (history.hpp); put_result / get_result store a finished test's outcome.
 #pragma once
 #include <hfdem/core/crack_log.hpp>
 #include <hfdem/core/error.hpp>
@@ -21,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace hfdem::experiment {
@@ -57,45 +59,84 @@ struct brazilian_result {
   std::uint64_t steps = 0;
 };
 
-/// \brief Carves the disc and runs the Brazilian test (the simulation is consumed).
+/// A test's outcome in checkpoint sections `name.*` (and back).
+inline void put_result(io::archive_writer& w, const std::string& name, const brazilian_result& o) {
+  put_history(w, name + ".history", o.history);
+  w.put(name + ".values", std::vector<double>{double(static_cast<int>(o.reason)), o.diameter, o.peak_force,
+                                              o.tensile_strength, double(o.discs), double(o.cracks_before),
+                                              double(o.steps)});
+  w.put_scalar(name + ".preparation", o.preparation);
+}
+inline void get_result(const io::archive_reader& r, const std::string& name, brazilian_result& o) {
+  o.history = get_history(r, name + ".history");
+  const auto v = r.get<double>(name + ".values");
+  if (v.size() != 7) throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: bad '" + name + "'");
+  o.reason = static_cast<stop_reason>(int(v[0]));
+  o.diameter = v[1];
+  o.peak_force = v[2];
+  o.tensile_strength = v[3];
+  o.discs = std::size_t(v[4]);
+  o.cracks_before = std::size_t(v[5]);
+  o.steps = std::uint64_t(v[6]);
+  o.preparation = r.get_scalar<specimen::stage_report>(name + ".preparation");
+}
+
+/// \brief Carves the disc and runs the Brazilian test (the simulation is consumed). `ck`:
+/// checkpoint hook / resume (history.hpp loading_checkpoint).
 template <class M>
-brazilian_result run_brazilian(simulation<M>& sim, const specimen::rectangle_vessel& v, const brazilian_params& p) {
+brazilian_result run_brazilian(simulation<M>& sim, const specimen::rectangle_vessel& v, const brazilian_params& p,
+                               const loading_checkpoint& ck = {}) {
   static_assert(std::is_same_v<typename M::dimension, dim2>, "run_brazilian: 2D only");
   using R = specimen::rectangle_vessel;
   using vec_t = vec<dim2, typename M::scalar>;
   p.validate();
   brazilian_result out;
-  const auto box = specimen::box_of(sim, v);
-  const double cx = 0.5 * (box.x0 + box.x1), cy = 0.5 * (box.y0 + box.y1);
-  const double radius = 0.5 * p.diameter_fraction * std::min(box.width(), box.height());
-  out.diameter = 2 * radius;
-  specimen::freeze_vessel(sim, v);
-  std::vector<bool> keep(sim.particles.size());
-  for (std::size_t i = 0; i < sim.particles.size(); ++i) {
-    const double d = std::hypot(double(sim.particles.position[i].x()) - cx, double(sim.particles.position[i].y()) - cy);
-    keep[i] = d + double(sim.particles.radius[i]) <= radius;
-  }
-  sim.remove_particles(keep);
-  out.discs = sim.particles.size();
-  park_wall(sim, v, R::left, box.width());
-  park_wall(sim, v, R::right, box.width());
-  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
-  for (std::size_t i = 0; i < sim.particles.size(); ++i) {
-    const double y = sim.particles.position[i].y(), r = sim.particles.radius[i];
-    y0 = std::min(y0, y - r);
-    y1 = std::max(y1, y + r);
-  }
-  // Platens touching the extreme discs, no load yet.
-  sim.walls[v.wall[R::bottom]].translate(vec_t(0, y0 - wall_y(sim, v, R::bottom)));
-  sim.walls[v.wall[R::top]].translate(vec_t(0, y1 - wall_y(sim, v, R::top)));
-  sim.invalidate();
-  out.preparation = relax(sim, v, p.equilibrium, p.release_cycles);
-  out.cracks_before = sim.cracks.size();
-  for (std::size_t s : {R::bottom, R::top}) detach_servo(sim, v, s);
+  double gap0 = 0;
+  std::size_t t0 = 0, s0 = 0;
+  std::uint64_t k0 = 0;
+  if (ck.resume) {
+    const auto& r = *ck.resume;
+    get_result(r, "test.result", out);
+    const auto x = r.get<double>("test.values");
+    const auto n = r.get<std::uint64_t>("test.counts");
+    if (x.size() != 1 || n.size() != 3)
+      throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: bad 'test.*' of a Brazilian test");
+    gap0 = x[0];
+    k0 = n[0], t0 = std::size_t(n[1]), s0 = std::size_t(n[2]);
+  } else {
+    const auto box = specimen::box_of(sim, v);
+    const double cx = 0.5 * (box.x0 + box.x1), cy = 0.5 * (box.y0 + box.y1);
+    const double radius = 0.5 * p.diameter_fraction * std::min(box.width(), box.height());
+    out.diameter = 2 * radius;
+    specimen::freeze_vessel(sim, v);
+    std::vector<bool> keep(sim.particles.size());
+    for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+      const double d = std::hypot(double(sim.particles.position[i].x()) - cx, double(sim.particles.position[i].y()) - cy);
+      keep[i] = d + double(sim.particles.radius[i]) <= radius;
+    }
+    sim.remove_particles(keep);
+    out.discs = sim.particles.size();
+    park_wall(sim, v, R::left, box.width());
+    park_wall(sim, v, R::right, box.width());
+    double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+    for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+      const double y = sim.particles.position[i].y(), r = sim.particles.radius[i];
+      y0 = std::min(y0, y - r);
+      y1 = std::max(y1, y + r);
+    }
+    // Platens touching the extreme discs, no load yet.
+    sim.walls[v.wall[R::bottom]].translate(vec_t(0, y0 - wall_y(sim, v, R::bottom)));
+    sim.walls[v.wall[R::top]].translate(vec_t(0, y1 - wall_y(sim, v, R::top)));
+    sim.invalidate();
+    out.preparation = relax(sim, v, p.equilibrium, p.release_cycles);
+    out.cracks_before = sim.cracks.size();
+    for (std::size_t s : {R::bottom, R::top}) detach_servo(sim, v, s);
 
-  const double gap0 = wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom);
+    gap0 = wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom);
+    t0 = sim.cracks.count(failure_mode::tension);
+    s0 = sim.cracks.count(failure_mode::shear);
+  }
   const double thickness = double(sim.particles.thickness);
-  const std::size_t t0 = sim.cracks.count(failure_mode::tension), s0 = sim.cracks.count(failure_mode::shear);
   constexpr double pi = 3.14159265358979323846;
   auto sample = [&](std::uint64_t k) {
     test_sample s;
@@ -107,11 +148,20 @@ brazilian_result run_brazilian(simulation<M>& sim, const specimen::rectangle_ves
     s.cracks_shear = sim.cracks.count(failure_mode::shear) - s0;
     return s;
   };
-  out.history.add(sample(0));
+  if (!ck.resume) out.history.add(sample(0));
+  std::uint64_t kk = 0;
+  const loading_checkpoint::state_writer state = [&](io::archive_writer& w) {
+    put_result(w, "test.result", out);
+    w.put("test.values", std::vector<double>{gap0});
+    w.put("test.counts", std::vector<std::uint64_t>{kk, t0, s0});
+  };
   const std::uint64_t k = run_loading(sim, p, out, out.diameter, [&](double vel) {
     sim.walls[v.wall[R::top]].velocity = vec_t(0, -vel);
     sim.walls[v.wall[R::bottom]].velocity = vec_t(0, vel);
-  }, sample);
+  }, sample, k0, [&](std::uint64_t kc) {
+    kk = kc;
+    if (ck.at_sample) ck.at_sample(kc, state);
+  });
   for (std::size_t s : {R::bottom, R::top}) sim.walls[v.wall[s]].velocity.setZero();
   out.steps = k;
   out.peak_force = out.history.samples[out.history.peak_index].force;

@@ -7,6 +7,13 @@
 /// peaks) and their mean ± sample standard deviation over the seeds. Seeds and tests run as
 /// independent jobs on `threads` std::threads (each simulation single-threaded inside); every
 /// job depends only on its seed and test, so results do not depend on the thread count.
+///
+/// Checkpoint / restart (issue 3 item 5, calibration_checkpointing): the suite file `path`
+/// lists the seeds whose specimen is generated (the specimen itself in `path.seed<k>`) and the
+/// finished jobs with their results; a running test writes its simulation and loop state to
+/// `path.job<j>` every `every` loading cycles. A resumed suite loads the specimens, skips the
+/// finished jobs, continues the running tests from their files and runs the rest: its results
+/// are bit-identical to an uninterrupted suite's (but the wall times).
 #pragma once
 #include <hfdem/analysis/macro_properties.hpp>
 #include <hfdem/core/error.hpp>
@@ -14,6 +21,7 @@
 #include <hfdem/experiment/direct_tension.hpp>
 #include <hfdem/experiment/history.hpp>
 #include <hfdem/experiment/uniaxial_test.hpp>
+#include <hfdem/io/checkpoint.hpp>
 #include <hfdem/model/simulation.hpp>
 #include <hfdem/specimen/genesis.hpp>
 #include <hfdem/specimen/materials.hpp>
@@ -23,6 +31,7 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -166,6 +175,24 @@ inline void extract_properties(seed_run& r, const calibration_params& p) {
   }
 }
 
+/// Checkpoint / restart of run_calibration (file comment). Files: `path` (the suite),
+/// `path.seed<k>` (specimen of the k-th seed), `path.job<j>` (running test j); each written
+/// atomically with the previous generation kept as `.prev`.
+struct calibration_checkpointing {
+  std::string path;          ///< suite checkpoint; empty: no checkpoints
+  std::uint64_t every = 0;   ///< loading cycles between checkpoints of a running test (0: none) [-]
+  bool resume = false;       ///< continue the suite saved in `path`
+  /// Text of every setting that changes the results (stored; a resume with another text is
+  /// refused with io::checkpoint_error).
+  std::string options;
+  /// Called after each recorded sample of a running test, after its checkpoint if one was
+  /// due: (job text, loading cycles). Lets a test harness stop the run at a set point.
+  std::function<void(const std::string&, std::uint64_t)> after_sample{};
+};
+
+/// Version of the calibration checkpoint sections ("cal.*", "test.*"); bump on a layout change.
+inline constexpr std::uint32_t calibration_checkpoint_version = 1;
+
 /// Progress callback: (jobs done, jobs total, text of the job just finished).
 using calibration_progress = std::function<void(std::size_t, std::size_t, const std::string&)>;
 
@@ -207,7 +234,8 @@ inline void run_jobs(std::size_t n, unsigned threads, const std::function<void(s
 /// \brief Runs the calibration suite for a material (micro-parameters as given in `mat`).
 template <class M = specimen::genesis_model>
 calibration_result run_calibration(const specimen::material& mat, const calibration_params& p,
-                                   const calibration_progress& progress = {}) {
+                                   const calibration_progress& progress = {},
+                                   const calibration_checkpointing& ck = {}) {
   p.validate();
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
@@ -234,53 +262,170 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
   for (std::size_t s = 0; s < ns && p.brazilian; ++s) jobs.push_back({s, brazilian, 0});
   for (std::size_t s = 0; s < ns && p.tension; ++s) jobs.push_back({s, tension, 0});
   const std::size_t total = ns + jobs.size();
-  auto report = [&](std::size_t s, double secs, const std::string& what) {
+  for (auto& r : out.seeds) r.biaxial.resize(p.biaxial ? p.confinements.size() : 0);
+  // ---- checkpoints (file comment)
+  const bool ckpt = !ck.path.empty();
+  std::vector<std::uint8_t> seed_done(ns, 0), job_done(jobs.size(), 0);
+  auto refuse = [](const io::archive_reader& r, const std::string& why) {
+    throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: calibration: " + why);
+  };
+  auto check_options = [&](const io::archive_reader& r) {
+    const auto ver = r.get_scalar<std::uint32_t>("cal.version");
+    if (ver != calibration_checkpoint_version)
+      refuse(r, "version " + std::to_string(ver) + ", this build reads version " +
+                    std::to_string(calibration_checkpoint_version));
+    if (r.get_string("cal.options") != ck.options)
+      refuse(r, "written with the options\n  " + r.get_string("cal.options") + "\nthis run has\n  " + ck.options);
+  };
+  auto put_header = [&](io::archive_writer& w) {
+    w.put_scalar("cal.version", calibration_checkpoint_version);
+    w.put_string("cal.options", ck.options);
+  };
+  auto job_name = [](std::size_t j) { return "cal.job" + std::to_string(j); };
+  auto put_job = [&](io::archive_writer& w, std::size_t j) {
+    const job_t& jb = jobs[j];
+    const seed_run& r = out.seeds[jb.seed];
+    switch (jb.k) {
+      case ucs: put_result(w, job_name(j), *r.ucs); break;
+      case biaxial: put_result(w, job_name(j), r.biaxial[jb.conf]); break;
+      case brazilian: put_result(w, job_name(j), *r.brazilian); break;
+      case tension: put_result(w, job_name(j), *r.tension); break;
+    }
+  };
+  // the suite file: which specimens and jobs are done, the finished jobs' results (under mx)
+  auto save_suite = [&] {
+    io::archive_writer w(io::checkpoint_version);
+    put_header(w);
+    w.put("cal.seed_done", seed_done);
+    w.put("cal.job_done", job_done);
+    for (std::size_t s = 0; s < ns; ++s)
+      if (seed_done[s]) w.put_scalar("cal.genesis" + std::to_string(s), out.seeds[s].genesis);
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+      if (job_done[j]) put_job(w, j);
+    w.write(ck.path);
+  };
+  auto seed_file = [&](std::size_t s) { return ck.path + ".seed" + std::to_string(s); };
+  auto job_file = [&](std::size_t j) { return ck.path + ".job" + std::to_string(j); };
+  if (ckpt && ck.resume) {
+    const io::archive_reader r(ck.path, io::checkpoint_version);
+    check_options(r);
+    seed_done = r.get<std::uint8_t>("cal.seed_done");
+    job_done = r.get<std::uint8_t>("cal.job_done");
+    if (seed_done.size() != ns || job_done.size() != jobs.size()) refuse(r, "another number of seeds or tests");
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      if (!job_done[j]) continue;
+      const job_t& jb = jobs[j];
+      seed_run& sr = out.seeds[jb.seed];
+      switch (jb.k) {
+        case ucs: get_result(r, job_name(j), sr.ucs.emplace()); break;
+        case biaxial: get_result(r, job_name(j), sr.biaxial[jb.conf]); break;
+        case brazilian: get_result(r, job_name(j), sr.brazilian.emplace()); break;
+        case tension: get_result(r, job_name(j), sr.tension.emplace()); break;
+      }
+      ++done;
+    }
+    for (std::size_t s = 0; s < ns; ++s) {
+      out.seeds[s].seed = p.seeds[s];
+      if (!seed_done[s]) continue;
+      out.seeds[s].genesis = r.get_scalar<specimen::genesis_report>("cal.genesis" + std::to_string(s));
+      io::load_checkpoint(seed_file(s), specimens[s], [&](const io::archive_reader& q) {
+        check_options(q);
+        vessels[s] = q.get_scalar<specimen::rectangle_vessel>("cal.vessel");
+      });
+      ++done;
+    }
+  }
+  auto report = [&](std::size_t s, double secs, const std::string& what, std::uint8_t* mark) {
     std::lock_guard<std::mutex> lock(mx);
     seconds[s] += secs;
     ++done;
+    if (mark) *mark = 1;
+    if (ckpt && mark) save_suite();
     if (progress) progress(done, total, what);
   };
   // Phase 1: one specimen per seed.
   detail::run_jobs(ns, p.threads, [&](std::size_t s) {
+    if (seed_done[s]) return;
     const auto t0 = clock::now();
     auto g = gp;
     g.seed = p.seeds[s];
     out.seeds[s].seed = g.seed;
     vessels[s] = specimen::generate(specimens[s], m, g, out.seeds[s].genesis);
-    report(s, std::chrono::duration<double>(clock::now() - t0).count(), "genesis seed " + std::to_string(g.seed));
+    if (ckpt)
+      io::save_checkpoint(seed_file(s), specimens[s], [&](io::archive_writer& w) {
+        put_header(w);
+        w.put_scalar("cal.vessel", vessels[s]);
+      });
+    report(s, std::chrono::duration<double>(clock::now() - t0).count(), "genesis seed " + std::to_string(g.seed),
+           &seed_done[s]);
   });
-  for (auto& r : out.seeds) r.biaxial.resize(p.biaxial ? p.confinements.size() : 0);
   // Phase 2: every test on its own copy of the seed's specimen.
   detail::run_jobs(jobs.size(), p.threads, [&](std::size_t j) {
+    if (job_done[j]) return;
     const auto t0 = clock::now();
     const job_t& jb = jobs[j];
-    simulation<M> sim = specimens[jb.seed];
     const auto& v = vessels[jb.seed];
     auto g = gp;
     g.seed = p.seeds[jb.seed];
     seed_run& r = out.seeds[jb.seed];
     std::string what;
     switch (jb.k) {
+      case ucs: what = "ucs"; break;
+      case biaxial: what = "biaxial " + std::to_string(p.confinements[jb.conf] / 1e6) + " MPa"; break;
+      case brazilian: what = "brazilian"; break;
+      case tension: what = "tension"; break;
+    }
+    what += " seed " + std::to_string(g.seed);
+    // a fresh copy of the seed's specimen, or the running test saved in its job file
+    std::optional<io::archive_reader> saved;
+    auto start = [&]() -> simulation<M> {
+      if (!(ckpt && ck.resume && std::filesystem::exists(job_file(j)))) return specimens[jb.seed];
+      simulation<M> s;
+      io::load_checkpoint(job_file(j), s, [&](const io::archive_reader& q) {
+        check_options(q);
+        if (q.get_scalar<std::uint64_t>("cal.job") != j) refuse(q, "it holds another job");
+        saved.emplace(q);
+      });
+      return s;
+    };
+    simulation<M> sim = start();
+    loading_checkpoint lc;
+    lc.resume = saved ? &*saved : nullptr;
+    std::uint64_t next = ck.every;
+    if (ckpt && (ck.every > 0 || ck.after_sample))
+      lc.at_sample = [&](std::uint64_t cycles, const loading_checkpoint::state_writer& state) {
+        if (ck.every > 0 && cycles >= next) {
+          next = (cycles / ck.every + 1) * ck.every;
+          io::save_checkpoint(job_file(j), sim, [&](io::archive_writer& w) {
+            put_header(w);
+            w.put_scalar("cal.job", std::uint64_t(j));
+            state(w);
+          });
+        }
+        if (ck.after_sample) ck.after_sample(what, cycles);
+      };
+    switch (jb.k) {
       case ucs:
-        r.ucs = run_uniaxial(sim, v, {.confinement = 0, .loading = p.loading, .stop = p.ucs_stop, .equilibrium = g});
-        what = "ucs";
+        r.ucs = run_uniaxial(sim, v, {.confinement = 0, .loading = p.loading, .stop = p.ucs_stop, .equilibrium = g}, lc);
         break;
       case biaxial:
         r.biaxial[jb.conf] = run_uniaxial(
-            sim, v, {.confinement = p.confinements[jb.conf], .loading = p.loading, .stop = p.biaxial_stop, .equilibrium = g});
-        what = "biaxial " + std::to_string(p.confinements[jb.conf] / 1e6) + " MPa";
+            sim, v, {.confinement = p.confinements[jb.conf], .loading = p.loading, .stop = p.biaxial_stop, .equilibrium = g},
+            lc);
         break;
       case brazilian:
-        r.brazilian = run_brazilian(sim, v, {.loading = p.loading, .stop = p.brazilian_stop, .equilibrium = g});
-        what = "brazilian";
+        r.brazilian = run_brazilian(sim, v, {.loading = p.loading, .stop = p.brazilian_stop, .equilibrium = g}, lc);
         break;
       case tension:
-        r.tension = run_direct_tension(sim, v, {.loading = p.loading, .stop = p.tension_stop, .equilibrium = g});
-        what = "tension";
+        r.tension = run_direct_tension(sim, v, {.loading = p.loading, .stop = p.tension_stop, .equilibrium = g}, lc);
         break;
     }
-    report(jb.seed, std::chrono::duration<double>(clock::now() - t0).count(),
-           what + " seed " + std::to_string(g.seed));
+    report(jb.seed, std::chrono::duration<double>(clock::now() - t0).count(), what, &job_done[j]);
+    if (ckpt) {
+      std::error_code ec;  // the suite file now holds the result: the running-test files are stale
+      std::filesystem::remove(job_file(j), ec);
+      std::filesystem::remove(io::previous_path(job_file(j)), ec);
+    }
   });
   std::vector<double> e, nu, e2, nu2, u, t, b, c, f;
   for (std::size_t s = 0; s < ns; ++s) {

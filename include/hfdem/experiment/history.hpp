@@ -6,13 +6,20 @@
 /// convention of the compression tests (uniaxial, biaxial, Brazilian): stresses and strains
 /// compression +, lateral strain negative when the specimen widens; the direct tension test
 /// records tension + (see direct_tension.hpp).
+///
+/// Checkpoint / restart of the tests (issue 3 item 5): `loading_checkpoint` is the hook every
+/// test twin takes (asked after each recorded sample of its loading loop, at a clean loop
+/// boundary, with a writer of the test's own "test.*" sections; or the checkpoint to resume
+/// from), put_history / get_history store a record in checkpoint sections.
 #pragma once
 #include <hfdem/core/error.hpp>
+#include <hfdem/io/binary_archive.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -153,5 +160,36 @@ struct loading_params {
     if (hold_check < 1) throw_invalid("hold_check", double(hold_check), "[1, inf)");
   }
 };
+
+/// \brief Checkpoint hook of a test twin's loading loop (file comment).
+struct loading_checkpoint {
+  /// Writes the test's state ("test.*" sections) into a checkpoint being assembled.
+  using state_writer = std::function<void(io::archive_writer&)>;
+  /// Called after each recorded sample that does not end the test, with the loading cycles
+  /// so far and the writer of the test's state; the caller saves the simulation (io/checkpoint.hpp)
+  /// with these sections when it wants a checkpoint. Empty: never called.
+  std::function<void(std::uint64_t cycles, const state_writer& state)> at_sample{};
+  /// Resume the loading loop from this checkpoint (written through at_sample), whose "sim.*"
+  /// sections the caller has already restored into the simulation; the preparation stage is
+  /// skipped. nullptr: a fresh test.
+  const io::archive_reader* resume = nullptr;
+};
+
+/// A test's record in checkpoint sections `name.*`.
+inline void put_history(io::archive_writer& w, const std::string& name, const test_history& h) {
+  w.put(name + ".samples", h.samples);
+  w.put(name + ".values", std::vector<double>{h.peak, double(h.peak_index), h.reference});
+}
+inline test_history get_history(const io::archive_reader& r, const std::string& name) {
+  test_history h;
+  h.samples = r.get<test_sample>(name + ".samples");
+  const auto v = r.get<double>(name + ".values");
+  if (v.size() != 3 || !(v[1] >= 0) || (!h.samples.empty() && std::size_t(v[1]) >= h.samples.size()))
+    throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: bad '" + name + "'");
+  h.peak = v[0];
+  h.peak_index = std::size_t(v[1]);
+  h.reference = v[2];
+  return h;
+}
 
 }  // namespace hfdem::experiment

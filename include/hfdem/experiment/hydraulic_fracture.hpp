@@ -60,6 +60,16 @@
 /// R_max of a side of the box (the fracture reached the boundary), the run continues for
 /// `post_reach_fraction` of the elapsed time (the stabilised pressure), or it ends at max_time /
 /// max_flow_steps.
+///
+/// Checkpoint / restart (issue 3 item 5, docs/outputs.md): save_checkpoint(path, extra) writes
+/// the simulation ("sim.*"), the coupling ("flow.*") and the experiment's own state ("hf.*":
+/// the parameters as text, vessel, reports, aperture law, wellbore ids and pipes, records,
+/// relaxed pressures and the forces written from them, dry-domain fill, tip tracking, the
+/// boundary detector and the injection loop's cursor: next flow step, dt_f, cumulative ledger,
+/// the volumes of the last step, the box at the start) in one versioned file; restore(path,
+/// extra) instead of build() continues, and inject() then goes on bit-identically to an
+/// uninterrupted run. inject(observer, pause) returns false when pause(*this), asked after
+/// every flow step at a clean loop boundary, said stop.
 #pragma once
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/core/error.hpp>
@@ -69,17 +79,20 @@
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
+#include <hfdem/io/checkpoint.hpp>
 #include <hfdem/specimen/joints.hpp>
 #include <hfdem/specimen/wellbore.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace hfdem::experiment {
@@ -268,25 +281,44 @@ class hydraulic_fracture {
   /// cap); observer(*this, record) is called after every flow step.
   template <class Observer>
   void inject(Observer&& observer) {
-    if (!built_) throw simulation_error("hfdem: hydraulic_fracture: call build() before inject()");
+    inject(observer, [](const hydraulic_fracture&) { return false; });
+  }
+  /// \brief The same, asking pause(*this) after every flow step that does not end the run
+  /// (the state is then a clean loop boundary: save_checkpoint() there restarts exactly);
+  /// returns false when pause said true (call inject again, or restore a checkpoint, to go
+  /// on), true when the run ended.
+  template <class Observer, class Pause>
+  bool inject(Observer&& observer, Pause&& pause) {
+    if (!built_) throw simulation_error("hfdem: hydraulic_fracture: call build() or restore() before inject()");
     auto& cf = *flow_;
     const auto& net = cf.network();
     const std::size_t wb = net.wellbore();
     const double q_src = p_.injection_rate / p_.sample.open_length;
-    const double ramp = p_.fluid_bulk_modulus * q_src / net.volume(wb);  // MODEL.md §8.5 rigid-hole ramp
-    dt_ramp_ = p_.pressure_step / ramp;
-    double t_cap = p_.max_time;
-    if (!(t_cap > 0)) {
-      const double hw = std::max(3 * p_.sample.sigma_h - p_.sample.sigma_H + 5e6, 5e6);
-      t_cap = 20 * hw / ramp;
+    auto& cur = cursor_;
+    if (cur.finished) return true;
+    if (!cur.started) {
+      const double ramp = p_.fluid_bulk_modulus * q_src / net.volume(wb);  // MODEL.md §8.5 rigid-hole ramp
+      dt_ramp_ = p_.pressure_step / ramp;
+      cur.t_cap = p_.max_time;
+      if (!(cur.t_cap > 0)) {
+        const double hw = std::max(3 * p_.sample.sigma_h - p_.sample.sigma_H + 5e6, 5e6);
+        cur.t_cap = 20 * hw / ramp;
+      }
+      cur.dt = dt_ramp_;
+      cur.vol_old.assign(net.volumes().begin(), net.volumes().end());
+      cur.rec = hf_record{};
+      reached_time_ = -1;
+      first_wb_crack_ = npos;
+      cur.box0 = specimen::box_of(sim_, vessel_);
+      cur.n = 0;
+      cur.started = true;
     }
-    double dt = dt_ramp_;
-    std::vector<double> vol_old(net.volumes().begin(), net.volumes().end());
-    hf_record rec;
-    reached_time_ = -1;
-    first_wb_crack_ = npos;
-    const auto box0 = specimen::box_of(sim_, vessel_);
-    for (std::uint64_t n = 0; n < p_.max_flow_steps; ++n) {
+    const double t_cap = cur.t_cap;
+    double& dt = cur.dt;
+    std::vector<double>& vol_old = cur.vol_old;
+    hf_record& rec = cur.rec;
+    const auto& box0 = cur.box0;
+    for (; cur.n < p_.max_flow_steps;) {
       // quasi-static mechanics under the frozen pressure forces (MODEL.md §8.8)
       std::uint64_t m = 0;
       double ufr = 0;
@@ -357,7 +389,113 @@ class hydraulic_fracture {
       if (rec.cracks > cracks_before) next = std::min(next, dt);
       if (p_.limit_volume_change && dvmax > p_.max_volume_change) next = std::min(next, 0.5 * dt);
       dt = std::clamp(next, p_.min_flow_fraction * dt_ramp_, p_.max_dt_growth * dt_ramp_);
+      ++cur.n;
+      if (cur.n < p_.max_flow_steps && pause(std::as_const(*this))) return false;
     }
+    cur.finished = true;
+    return true;
+  }
+
+  // ---- checkpoint / restart (file comment) ------------------------------------------------
+
+  /// Version of the "hf.*" sections; bump it when their layout or meaning changes.
+  static constexpr std::uint32_t checkpoint_version = 1;
+
+  /// \brief Writes the whole run (sim, flow, "hf.*") and the caller's sections
+  /// (`extra(io::archive_writer&)`, names not starting with "sim.", "flow." or "hf.") to `path`
+  /// atomically, keeping the previous file as `path.prev`. Call between flow steps (from the
+  /// pause callback of inject, or after build()).
+  template <class Extra>
+  void save_checkpoint(const std::string& path, Extra&& extra) {
+    if (!built_) throw simulation_error("hfdem: hydraulic_fracture: nothing to checkpoint before build()");
+    io::save_checkpoint(path, sim_, [&](io::archive_writer& w) {
+      flow_->save(w);
+      save_state(w);
+      extra(w);
+    });
+  }
+  void save_checkpoint(const std::string& path) {
+    save_checkpoint(path, [](io::archive_writer&) {});
+  }
+
+  /// \brief Instead of build(): restores the run saved by save_checkpoint() with the same
+  /// parameters (io::checkpoint_error naming the file and the reason for a truncated,
+  /// corrupt, wrong-version file, or one written with other parameters);
+  /// `extra(const io::archive_reader&)` reads the caller's sections.
+  template <class Extra>
+  void restore(const std::string& path, Extra&& extra) {
+    if (built_) throw simulation_error("hfdem: hydraulic_fracture: restore() replaces build(); the run is already built");
+    mat_ = &specimen::material_by_name(p_.sample.material);
+    g_ = hf_genesis_params(p_.sample.side, p_.resolved_r_min(), p_.seed);
+    io::load_checkpoint(path, sim_, [&](const io::archive_reader& r) {
+      const auto ver = r.get_scalar<std::uint32_t>("hf.version");
+      if (ver != checkpoint_version)
+        refuse(r, "hf sections have version " + std::to_string(ver) + ", this build reads version " +
+                      std::to_string(checkpoint_version));
+      const std::string was = r.get_string("hf.params");
+      if (was != params_text())
+        refuse(r, "written with other experiment parameters:\n  " + was + "\nthis run has\n  " + params_text());
+      flow_ = std::make_unique<coupling>(sim_, r);
+      load_state(r);
+      extra(r);
+    });
+    built_ = true;
+  }
+  void restore(const std::string& path) {
+    restore(path, [](const io::archive_reader&) {});
+  }
+
+  /// Flow steps done by inject() so far.
+  std::uint64_t flow_steps() const { return cursor_.n; }
+  /// Has inject() reached its end (fracture at the boundary plus the post-reach time, or a cap)?
+  bool finished() const { return cursor_.finished; }
+  /// Every parameter that changes the results, as text (stored in checkpoints and compared).
+  std::string params_text() const {
+    std::string t;
+    auto num = [&](const char* name, double x) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%s=%.17g ", name, x);
+      t += b;
+    };
+    t += "sample=" + std::string(p_.sample.name) + " material=" + std::string(p_.sample.material) + " ";
+    num("side", p_.sample.side);
+    num("wellbore_diameter", p_.sample.wellbore_diameter);
+    num("open_length", p_.sample.open_length);
+    num("sigma_H", p_.sample.sigma_H);
+    num("sigma_h", p_.sample.sigma_h);
+    num("notch", double(static_cast<int>(p_.sample.notch)));
+    num("permeability_md", p_.sample.permeability_md);
+    num("r_min", p_.resolved_r_min());
+    num("seed", double(p_.seed));
+    num("notch_diameters", p_.notch_diameters);
+    num("notch_angle_deg", p_.notch_angle_deg ? *p_.notch_angle_deg : std::numeric_limits<double>::quiet_NaN());
+    num("injection_rate", p_.injection_rate);
+    num("fluid_bulk_modulus", p_.fluid_bulk_modulus);
+    num("viscosity", p_.viscosity);
+    if (p_.aperture) {
+      num("w0", p_.aperture->residual_aperture);
+      num("F0", p_.aperture->half_closure_force);
+      num("m_w", p_.aperture->tension_multiplier);
+    }
+    num("tension_multiplier", p_.tension_multiplier);
+    num("dry_pores", p_.dry_pores);
+    num("zero_pressure_rule", p_.zero_pressure_rule);
+    num("mech_steps", double(p_.mech_steps));
+    num("max_mech_steps", double(p_.max_mech_steps));
+    num("ufr_tolerance", p_.ufr_tolerance);
+    num("force_relaxation", p_.force_relaxation);
+    num("settle_cycles", double(p_.settle_cycles));
+    num("pressure_step", p_.pressure_step);
+    num("max_volume_change", p_.max_volume_change);
+    num("limit_volume_change", p_.limit_volume_change);
+    num("max_dt_growth", p_.max_dt_growth);
+    num("min_flow_fraction", p_.min_flow_fraction);
+    num("boundary_margin", p_.boundary_margin);
+    num("post_reach_fraction", p_.post_reach_fraction);
+    num("max_time", p_.max_time);
+    num("max_flow_steps", double(p_.max_flow_steps));
+    t.pop_back();
+    return t;
   }
 
   // ---- access ---------------------------------------------------------------------------
@@ -409,6 +547,114 @@ class hydraulic_fracture {
   }
 
  private:
+  /// The injection loop between two flow steps (inject()).
+  struct injection_cursor {
+    std::uint64_t n = 0;              ///< flow steps done
+    double dt = 0;                    ///< next dt_f [s]
+    double t_cap = 0;                 ///< flow time cap [s]
+    std::vector<double> vol_old;      ///< domain volumes after the last step [m^3]
+    hf_record rec{};                  ///< the last record (cumulative ledger)
+    specimen::vessel_box box0{};      ///< box at the start of the injection
+    bool started = false, finished = false;
+  };
+
+  [[noreturn]] static void refuse(const io::archive_reader& r, const std::string& why) {
+    throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: hydraulic_fracture: " + why);
+  }
+  void save_state(io::archive_writer& w) const {
+    w.put_scalar("hf.version", checkpoint_version);
+    w.put_string("hf.params", params_text());
+    w.put_scalar("hf.vessel", vessel_);
+    w.put_scalar("hf.report.genesis", spec_rep_.genesis);
+    w.put_scalar("hf.report.confinement", spec_rep_.confinement);
+    w.put("hf.report.installed", std::vector<double>{spec_rep_.sigma_x, spec_rep_.sigma_y});
+    w.put_scalar("hf.report.wellbore", well_rep_);
+    w.put_scalar("hf.report.notch", notch_rep_);
+    w.put_scalar("hf.report.settle", settle_);
+    w.put_scalar("hf.calibrated", std::uint8_t(calibration_.has_value()));
+    if (calibration_)
+      w.put("hf.calibration", std::vector<double>{calibration_->permeability, calibration_->relative_error,
+                                                   calibration_->converged ? 1.0 : 0.0});
+    w.put_scalar("hf.law", law_);
+    std::vector<std::uint32_t> ids(wb_ids_.begin(), wb_ids_.end());
+    std::sort(ids.begin(), ids.end());
+    w.put("hf.wellbore_ids", ids);
+    w.put("hf.wellbore_pipes", std::vector<std::uint64_t>(wb_pipes_.begin(), wb_pipes_.end()));
+    w.put("hf.records", records_);
+    w.put("hf.relaxed", relaxed_);
+    w.put("hf.filled", filled_);
+    w.put_scalar("hf.wet", std::uint64_t(wet_));
+    w.put("hf.force", force_);
+    w.put("hf.geometry", std::vector<double>{centre_.x, centre_.y, r_w_, r_max_, notch_angle_, notch_length_, last_vw_,
+                                             dt_ramp_, reached_time_});
+    w.put_scalar("hf.first_wellbore_crack", std::uint64_t(first_wb_crack_));
+    const auto& c = cursor_;
+    w.put("hf.cursor", std::vector<std::uint64_t>{c.n, c.started, c.finished});
+    w.put("hf.cursor.values", std::vector<double>{c.dt, c.t_cap});
+    w.put("hf.cursor.volumes", c.vol_old);
+    w.put_scalar("hf.cursor.record", c.rec);
+    w.put_scalar("hf.cursor.box", c.box0);
+  }
+  void load_state(const io::archive_reader& r) {
+    vessel_ = r.get_scalar<specimen::rectangle_vessel>("hf.vessel");
+    spec_rep_.genesis = r.get_scalar<specimen::genesis_report>("hf.report.genesis");
+    spec_rep_.confinement = r.get_scalar<specimen::stage_report>("hf.report.confinement");
+    const auto inst = r.get<double>("hf.report.installed");
+    well_rep_ = r.get_scalar<specimen::wellbore_report>("hf.report.wellbore");
+    notch_rep_ = r.get_scalar<specimen::joint_report>("hf.report.notch");
+    settle_ = r.get_scalar<specimen::stage_report>("hf.report.settle");
+    calibration_.reset();
+    if (r.get_scalar<std::uint8_t>("hf.calibrated") != 0) {
+      const auto cv = r.get<double>("hf.calibration");
+      if (cv.size() != 3) refuse(r, "bad 'hf.calibration'");
+      calibration_ = aperture_calibration{};  // the calibration runs themselves are not kept
+      calibration_->permeability = cv[0];
+      calibration_->relative_error = cv[1];
+      calibration_->converged = cv[2] != 0;
+    }
+    law_ = r.get_scalar<law::params>("hf.law");
+    if (calibration_) calibration_->law = law_.matrix;
+    wb_ids_.clear();
+    for (auto i : r.get<std::uint32_t>("hf.wellbore_ids")) wb_ids_.insert(i);
+    wb_pipes_.clear();
+    for (auto k : r.get<std::uint64_t>("hf.wellbore_pipes")) wb_pipes_.push_back(std::size_t(k));
+    records_ = r.get<hf_record>("hf.records");
+    relaxed_ = r.get<double>("hf.relaxed");
+    filled_ = r.get<double>("hf.filled");
+    wet_ = std::size_t(r.get_scalar<std::uint64_t>("hf.wet"));
+    force_ = r.get<vec<dim2, double>>("hf.force");
+    const auto geo = r.get<double>("hf.geometry");
+    first_wb_crack_ = std::size_t(r.get_scalar<std::uint64_t>("hf.first_wellbore_crack"));
+    const auto cn = r.get<std::uint64_t>("hf.cursor");
+    const auto cv = r.get<double>("hf.cursor.values");
+    cursor_.vol_old = r.get<double>("hf.cursor.volumes");
+    cursor_.rec = r.get_scalar<hf_record>("hf.cursor.record");
+    cursor_.box0 = r.get_scalar<specimen::vessel_box>("hf.cursor.box");
+    const auto& net = flow_->network();
+    if (inst.size() != 2 || geo.size() != 9 || cn.size() != 3 || cv.size() != 2 ||
+        relaxed_.size() != net.num_domains() || filled_.size() != net.num_domains() ||
+        force_.size() != net.num_discs() || cursor_.vol_old.size() != (cn[1] ? net.num_domains() : 0))
+      refuse(r, "hf sections have inconsistent lengths");
+    for (auto k : wb_pipes_)
+      if (k >= net.num_pipes()) refuse(r, "bad 'hf.wellbore_pipes'");
+    spec_rep_.sigma_x = inst[0];
+    spec_rep_.sigma_y = inst[1];
+    centre_ = {geo[0], geo[1]};
+    r_w_ = geo[2];
+    r_max_ = geo[3];
+    notch_angle_ = geo[4];
+    notch_length_ = geo[5];
+    last_vw_ = geo[6];
+    dt_ramp_ = geo[7];
+    reached_time_ = geo[8];
+    cursor_.n = cn[0];
+    cursor_.started = cn[1] != 0;
+    cursor_.finished = cn[2] != 0;
+    cursor_.dt = cv[0];
+    cursor_.t_cap = cv[1];
+    scratch_.assign(net.num_discs(), vec<dim2, double>::Zero());
+  }
+
   // Dry domains (held at 0) collect their inflow; a domain whose inflow reached its pore volume
   // is filled: from then on a free (wet) domain of eq. (4-5) (file comment).
   void fill_dry_domains(double dt) {
@@ -494,6 +740,7 @@ class hydraulic_fracture {
   double last_vw_ = 0, dt_ramp_ = 0, reached_time_ = -1;
   static constexpr std::size_t npos = std::size_t(-1);
   std::size_t first_wb_crack_ = npos;  ///< crack index from which the boundary test looks
+  injection_cursor cursor_{};
   bool built_ = false;
 };
 

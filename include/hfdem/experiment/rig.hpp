@@ -3,7 +3,8 @@
 /// (specimen/vessel.hpp, MODEL.md §5, §7): park a wall out of reach (lateral walls of a UCS or
 /// Brazilian test, all walls of a direct tension test), hand a platen over from its servo to
 /// velocity control, the mean normal force of two platens, and the settings every
-/// quasi-static test shares (equilibrium tolerances, R_min for the servo speed cap).
+/// quasi-static test shares (equilibrium tolerances, R_min for the servo speed cap), and the
+/// continuous loading loop (resumable from a checkpoint, history.hpp loading_checkpoint).
 #pragma once
 #include <hfdem/boundary/servo.hpp>
 #include <hfdem/experiment/history.hpp>
@@ -73,10 +74,11 @@ specimen::stage_report relax(simulation<M>& sim, const specimen::rectangle_vesse
 /// `drive(speed)` sets the loading speed [m per unit time] of each moving end (half of the
 /// rate × `length`), the simulation steps, every record_interval cycles `sample(k)` is added to
 /// `out.history`, and the loop stops after the post-peak drop, at the strain cap or at
-/// max_steps (out.reason). Returns the cycles run.
-template <class M, class P, class Out, class Drive, class Sample>
-std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double length, Drive&& drive, Sample&& sample) {
-  std::uint64_t k = 0;
+/// max_steps (out.reason). Returns the cycles run. The loop starts at cycle `k` (a resumed
+/// test) and calls at_sample(k) after each recorded sample that does not stop it (checkpoints).
+template <class M, class P, class Out, class Drive, class Sample, class AtSample>
+std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double length, Drive&& drive, Sample&& sample,
+                          std::uint64_t k, AtSample&& at_sample) {
   while (k < p.stop.max_steps) {
     const double dt = double(sim.dt > 0 ? sim.dt : 1);
     drive(0.5 * length * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt);  // each end moves half
@@ -92,8 +94,13 @@ std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double lengt
       out.reason = stop_reason::strain_cap;
       break;
     }
+    at_sample(k);
   }
   return k;
+}
+template <class M, class P, class Out, class Drive, class Sample>
+std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double length, Drive&& drive, Sample&& sample) {
+  return run_loading(sim, p, out, length, drive, sample, 0, [](std::uint64_t) {});
 }
 
 }  // namespace hfdem::experiment

@@ -8,6 +8,8 @@
 /// epsilon_1 = -dH/H_0 from the platen positions, epsilon_2 = -dW/W_0 from the lateral walls
 /// (biaxial) or from gauge discs, the discs that touched the lateral walls when they were
 /// removed (UCS). Stops after the peak at a set drop of sigma_1 - sigma_3 (stop_params).
+/// Checkpoint / restart of the loading loop: the `loading_checkpoint` hook (history.hpp);
+/// put_result / get_result store a finished test's outcome.
 #pragma once
 #include <hfdem/core/crack_log.hpp>
 #include <hfdem/core/error.hpp>
@@ -20,6 +22,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace hfdem::experiment {
@@ -59,11 +62,35 @@ struct uniaxial_result {
   std::uint64_t steps = 0;       ///< loading cycles
 };
 
+/// A test's outcome in checkpoint sections `name.*` (and back).
+inline void put_result(io::archive_writer& w, const std::string& name, const uniaxial_result& o) {
+  put_history(w, name + ".history", o.history);
+  w.put(name + ".values", std::vector<double>{double(static_cast<int>(o.reason)), o.confinement, o.peak_stress,
+                                              o.initial_height, o.initial_width, double(o.cracks_before),
+                                              double(o.steps)});
+  w.put_scalar(name + ".preparation", o.preparation);
+}
+inline void get_result(const io::archive_reader& r, const std::string& name, uniaxial_result& o) {
+  o.history = get_history(r, name + ".history");
+  const auto v = r.get<double>(name + ".values");
+  if (v.size() != 7) throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: bad '" + name + "'");
+  o.reason = static_cast<stop_reason>(int(v[0]));
+  o.confinement = v[1];
+  o.peak_stress = v[2];
+  o.initial_height = v[3];
+  o.initial_width = v[4];
+  o.cracks_before = std::size_t(v[5]);
+  o.steps = std::uint64_t(v[6]);
+  o.preparation = r.get_scalar<specimen::stage_report>(name + ".preparation");
+}
+
 /// \brief Runs a UCS (confinement 0) or biaxial test on the specimen in `vessel` (from
 /// specimen::generate: servos active at sigma_0). The simulation is consumed: afterwards the
-/// platen servos are detached (rig.hpp detach_servo).
+/// platen servos are detached (rig.hpp detach_servo). `ck`: checkpoint hook / resume
+/// (history.hpp loading_checkpoint).
 template <class M>
-uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vessel& v, const uniaxial_params& p) {
+uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vessel& v, const uniaxial_params& p,
+                             const loading_checkpoint& ck = {}) {
   static_assert(std::is_same_v<typename M::dimension, dim2>, "run_uniaxial: 2D only");
   using R = specimen::rectangle_vessel;
   using vec_t = vec<dim2, typename M::scalar>;
@@ -74,8 +101,24 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
   const double r_min = p.equilibrium.r_min;
   std::vector<std::uint32_t> gauge_left, gauge_right;
   double w_release = 0;
-
-  if (ucs) {
+  // loop state (checkpointed)
+  double h0 = 0, w0 = 0, gauge0 = 0;
+  std::size_t t0 = 0, s0 = 0;
+  std::uint64_t k = 0;
+  std::uint64_t moving = 0;  // cycles with the platens moving (the ramp counts these)
+  double applied = 0;        // strain applied in the current increment (incremental loading)
+  if (ck.resume) {
+    const auto& r = *ck.resume;
+    get_result(r, "test.result", out);
+    gauge_left = r.get<std::uint32_t>("test.gauge_left");
+    gauge_right = r.get<std::uint32_t>("test.gauge_right");
+    const auto x = r.get<double>("test.values");
+    const auto n = r.get<std::uint64_t>("test.counts");
+    if (x.size() != 4 || n.size() != 4 || (ucs && (gauge_left.empty() || gauge_right.empty())))
+      throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: bad 'test.*' of a uniaxial test");
+    h0 = x[0], w0 = x[1], gauge0 = x[2], applied = x[3];
+    k = n[0], moving = n[1], t0 = std::size_t(n[2]), s0 = std::size_t(n[3]);
+  } else if (ucs) {
     // Gauge discs: those touching the lateral walls now (MODEL.md §7 "gauge discs when no walls").
     for (std::size_t c = 0; c < sim.wall_contacts.size(); ++c) {
       if (!(sim.wall_contacts.fn[c] > 0)) continue;
@@ -95,7 +138,7 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
   } else {
     out.preparation = specimen::install_confinement(sim, v, p.confinement, p.confinement, p.equilibrium);
   }
-  out.cracks_before = sim.cracks.size();
+  if (!ck.resume) out.cracks_before = sim.cracks.size();
 
   auto mean_x = [&](const std::vector<std::uint32_t>& ids) {
     double s = 0;
@@ -105,25 +148,28 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
   auto width_now = [&] {
     return ucs ? mean_x(gauge_right) - mean_x(gauge_left) : wall_x(sim, v, R::right) - wall_x(sim, v, R::left);
   };
-  const double h0 = wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom);
-  const double w0 = ucs ? w_release : width_now();  // UCS: the vessel width at release
-  const double gauge0 = width_now();
-  out.initial_height = h0;
-  out.initial_width = w0;
-  for (std::size_t s : {R::bottom, R::top}) detach_servo(sim, v, s);
-  if (!ucs) {
-    for (std::size_t s : {R::left, R::right}) {
-      auto& sv = sim.servos[v.servo[s]];
-      sv.active = true;
-      sv.p.target_stress = p.confinement;
-      sv.p.max_velocity = p.lateral_travel * r_min / double(sim.dt > 0 ? sim.dt : 1);
+  if (!ck.resume) {
+    h0 = wall_y(sim, v, R::top) - wall_y(sim, v, R::bottom);
+    w0 = ucs ? w_release : width_now();  // UCS: the vessel width at release
+    gauge0 = width_now();
+    out.initial_height = h0;
+    out.initial_width = w0;
+    for (std::size_t s : {R::bottom, R::top}) detach_servo(sim, v, s);
+    if (!ucs) {
+      for (std::size_t s : {R::left, R::right}) {
+        auto& sv = sim.servos[v.servo[s]];
+        sv.active = true;
+        sv.p.target_stress = p.confinement;
+        sv.p.max_velocity = p.lateral_travel * r_min / double(sim.dt > 0 ? sim.dt : 1);
+      }
     }
+    out.history.reference = p.confinement;
+    t0 = sim.cracks.count(failure_mode::tension);
+    s0 = sim.cracks.count(failure_mode::shear);
   }
-  out.history.reference = p.confinement;
   // The deviator starts near 0 in a confined test: its noise must not count as a peak.
   stop_params stop = p.stop;
   stop.min_peak = std::max(stop.min_peak, p.confinement);
-  const std::size_t t0 = sim.cracks.count(failure_mode::tension), s0 = sim.cracks.count(failure_mode::shear);
   const double thickness = double(sim.particles.thickness);
 
   auto sample = [&](std::uint64_t k) {
@@ -143,8 +189,7 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
     s.cracks_shear = sim.cracks.count(failure_mode::shear) - s0;
     return s;
   };
-  out.history.add(sample(0));
-  std::uint64_t k = 0;
+  if (!ck.resume) out.history.add(sample(0));
   out.reason = stop_reason::step_cap;
   const auto& lp = p.loading;
   auto set_platens = [&](double strain_per_cycle) {
@@ -153,8 +198,13 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
     sim.walls[v.wall[R::top]].velocity = vec_t(0, -vel);
     sim.walls[v.wall[R::bottom]].velocity = vec_t(0, vel);
   };
-  std::uint64_t moving = 0;  // cycles with the platens moving (the ramp counts these)
-  double applied = 0;        // strain applied in the current increment (incremental loading)
+  auto state = [&](io::archive_writer& w) {
+    put_result(w, "test.result", out);
+    w.put("test.gauge_left", gauge_left);
+    w.put("test.gauge_right", gauge_right);
+    w.put("test.values", std::vector<double>{h0, w0, gauge0, applied});
+    w.put("test.counts", std::vector<std::uint64_t>{k, moving, t0, s0});
+  };
   while (k < stop.max_steps) {
     const double rate = lp.rate(moving, sim.cracks.size() > out.cracks_before);
     if (!lp.incremental()) {
@@ -191,6 +241,7 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
       out.reason = stop_reason::strain_cap;
       break;
     }
+    if (ck.at_sample) ck.at_sample(k, state);
   }
   for (std::size_t s : {R::bottom, R::top}) sim.walls[v.wall[s]].velocity.setZero();
   out.steps = k;

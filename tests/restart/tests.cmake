@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: MIT
+# Kill-and-restart of the examples from the command line (issue 3 item 5): each example runs
+# uninterrupted, then with --checkpoint-every and a deterministic stop (as if killed), then
+# with --restart; every output file must equal the uninterrupted run's (JSON: but the
+# wall_time* keys), and damaged checkpoints or other options must be refused
+# (kill_and_restart.py). The examples are targets of examples/CMakeLists.txt.
+if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
+  add_test(NAME "restart: hydraulic_fracture mortar coarse stopped and restarted equals the uninterrupted run"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/kill_and_restart.py
+                   --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_hydraulic_fracture
+                   --every 120 --stop-option=--stop-after-steps --stop 300 --changed-option=--mech-steps=21
+                   -- --sample mortar --resolution coarse --quiet)
+  add_test(NAME "restart: calibrate ucs one seed stopped and restarted equals the uninterrupted run"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/kill_and_restart.py
+                   --exe $<TARGET_FILE:calibrate> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_calibrate
+                   --every 10000 --stop-option=--stop-after-cycles --stop 25000 --changed-option=--rate=2e-7
+                   -- --material mortar --tests ucs --seeds 1 --size-factor 0.25 --threads 1 --quiet)
+  set_tests_properties("restart: hydraulic_fracture mortar coarse stopped and restarted equals the uninterrupted run"
+                       "restart: calibrate ucs one seed stopped and restarted equals the uninterrupted run"
+                       PROPERTIES TIMEOUT 600)
+endif()
