@@ -3,14 +3,12 @@
 /// the `--checkpoint-every N|Ts` value (N steps or T simulated seconds), the schedule that
 /// says when the next checkpoint is due (recomputed from the clock after a restart), the
 /// refusal of a checkpoint written by another example or with other options, CSV time series
-/// that a restart cuts back to their length at the checkpoint (the output cursor) and continues,
-/// and a VTK snapshot series (io::vtk_series layout) that a restart resumes at the checkpoint's
-/// snapshot count. The checkpoint itself is written with io/checkpoint.hpp or
+/// that a restart cuts back to their length at the checkpoint (the output cursor) and continues
+/// (a VTK series resumes through io::vtk_series::resume_point). The checkpoint itself is written with io/checkpoint.hpp or
 /// io/coupled_checkpoint.hpp (atomically, the previous file kept as `.prev`).
 #pragma once
 #include <hfdem/io/binary_archive.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/pvd.hpp>
 #include <hfdem/io/simulation_output.hpp>
 
 #include <cmath>
@@ -101,41 +99,5 @@ inline std::uint64_t csv_bytes(hfdem::io::csv_writer& w) {
   w.flush();
   return std::uint64_t(std::filesystem::file_size(w.path()));
 }
-
-/// The io::vtk_series layout (particles/contacts/cracks/walls .pvd + `<name>_NNNNNN.vtp`) with
-/// a restart: resume(count, t) continues the collections from snapshot `count`, dropping the
-/// entries after time t (snapshots written after the checkpoint by the interrupted run).
-class vtk_snapshots {
- public:
-  /// A fresh series in `dir`, or (resume) the series continued after `count` snapshots at time t.
-  vtk_snapshots(std::filesystem::path dir, bool resume = false, std::size_t count = 0, double t = 0)
-      : dir_(std::move(dir)), count_(resume ? count : 0) {
-    std::filesystem::create_directories(dir_);
-    const hfdem::io::pvd_options po{.resume = resume, .keep_until_s = resume ? t : 0.0};
-    for (const char* n : names) pvd_.emplace_back((dir_ / (std::string(n) + ".pvd")).string(), resume ? po : hfdem::io::pvd_options{});
-  }
-  template <class Sim>
-  void write(const Sim& sim, double time) {
-    char tag[32];
-    std::snprintf(tag, sizeof tag, "_%06zu.vtp", count_++);
-    auto put = [&](hfdem::io::vtk_polydata vp, std::size_t k) {
-      vp.set_time(time);
-      const std::string file = std::string(names[k]) + tag;
-      vp.write((dir_ / file).string());
-      pvd_[k].add(time, file);
-    };
-    put(hfdem::io::particles_polydata(sim), 0);
-    put(hfdem::io::contacts_polydata(sim), 1);
-    put(hfdem::io::cracks_polydata(sim), 2);
-    if (!sim.walls.empty()) put(hfdem::io::walls_polydata(sim), 3);
-  }
-  std::size_t snapshots() const { return count_; }
-
- private:
-  static constexpr const char* names[4] = {"particles", "contacts", "cracks", "walls"};
-  std::filesystem::path dir_;
-  std::size_t count_ = 0;
-  std::vector<hfdem::io::pvd_writer> pvd_;
-};
 
 }  // namespace example_checkpoint

@@ -242,7 +242,9 @@ int main(int argc, char** argv) {
 
     // ---- injection with the per-step record, frames and VTK series
     const bool resumed = !restart.empty();
-    ck::vtk_snapshots vtk(fs::path(out) / "vtk", resumed, vtk_count, hf.flow().flow_time());
+    fs::create_directories(fs::path(out) / "vtk");
+    io::vtk_series vtk = resumed ? io::vtk_series(fs::path(out) / "vtk", {.snapshots = vtk_count, .time_s = hf.flow().flow_time()})
+                                 : io::vtk_series(fs::path(out) / "vtk");
     const auto csv = ck::series_csv(out + "/pressure_time.csv",
                        {"time_s", "wellbore_pressure_MPa", "dt_s", "cracks", "cracks_tensile", "cracks_shear",
                         "wellbore_cracks", "mech_steps", "force_ratio", "sigma_x_MPa", "sigma_y_MPa", "injected_m3",

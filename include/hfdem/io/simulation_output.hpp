@@ -199,10 +199,18 @@ vtk_polydata walls_polydata(const Sim& sim) {
 /// files (name_NNNNNN.vtp) and appends them to one .pvd per layer in `dir`.
 class vtk_series {
  public:
+  /// Where a restarted run continues a series: after `snapshots` files, keeping the .pvd
+  /// entries up to `time_s` (later ones were written by the interrupted run after its checkpoint).
+  struct resume_point {
+    std::size_t snapshots = 0;
+    double time_s = 0;
+  };
+
   explicit vtk_series(std::filesystem::path dir, encoding enc = encoding::binary_appended)
-      : dir_(std::move(dir)), enc_(enc),
-        particles_((dir_ / "particles.pvd").string()), contacts_((dir_ / "contacts.pvd").string()),
-        cracks_((dir_ / "cracks.pvd").string()), walls_((dir_ / "walls.pvd").string()) {}
+      : vtk_series(std::move(dir), enc, nullptr) {}
+  /// The series of an interrupted run, continued at `at` (io/checkpoint.hpp restarts).
+  vtk_series(std::filesystem::path dir, resume_point at, encoding enc = encoding::binary_appended)
+      : vtk_series(std::move(dir), enc, &at) {}
 
   template <class Sim>
   void write(const Sim& sim, double time) {
@@ -222,6 +230,15 @@ class vtk_series {
   std::size_t snapshots() const { return count_; }
 
  private:
+  vtk_series(std::filesystem::path dir, encoding enc, const resume_point* at)
+      : dir_(std::move(dir)), enc_(enc),
+        particles_(pvd_at("particles", at)), contacts_(pvd_at("contacts", at)),
+        cracks_(pvd_at("cracks", at)), walls_(pvd_at("walls", at)), count_(at ? at->snapshots : 0) {}
+  pvd_writer pvd_at(const char* name, const resume_point* at) const {
+    const std::string path = (dir_ / (std::string(name) + ".pvd")).string();
+    return at ? pvd_writer(path, pvd_options{.resume = true, .keep_until_s = at->time_s}) : pvd_writer(path);
+  }
+
   std::filesystem::path dir_;
   encoding enc_;
   pvd_writer particles_, contacts_, cracks_, walls_;
