@@ -5,10 +5,13 @@
 // (experiment/permeameter.hpp: left reservoir at P, right at 0, top and bottom sealed, Darcy).
 //
 //   build/examples/calibrate_permeability --material mortar --target-md 0.02 --out DIR
-//       [--side m] [--rmin m | --resolution coarse|spec] [--sigma-x Pa] [--sigma-y Pa] [--seed N]
+//       [--sample NAME] [--side m] [--rmin m | --resolution coarse|spec] [--sigma-x Pa] [--sigma-y Pa] [--seed N]
 //
-// Defaults follow the SPEC R3 sample made of the material (mortar: 10 cm, 13.79 / 6.89 MPa;
-// sandstone1: 10 cm, 13.79 / 6.89 MPa; sandstone2: 5 cm, 6.89 / 3.45 MPa) at the coarse
+// Defaults follow a SPEC R3 sample: `--sample NAME` (its material, side, stresses and
+// permeability), else the first confined sample made of the material (mortar: 10 cm,
+// 13.79 / 6.89 MPa; sandstone1: sandstone1.1, 10 cm, 13.79 / 6.89 MPa; sandstone2:
+// sandstone2.7, 5 cm, 6.89 / 3.45 MPa — the unconfined sandstone2.5 only when asked for: the
+// permeability is measured under the stresses the fracture test will hold) at the coarse
 // resolution. Writes DIR/aperture.toml (read by hydraulic_fracture --aperture) and
 // DIR/summary.json (the search history).
 #include <CLI/CLI.hpp>
@@ -28,10 +31,11 @@ namespace ex = hfdem::experiment;
 
 int main(int argc, char** argv) {
   CLI::App app{"Calibrate the pipe apertures to a target permeability (MODEL.md §8.9)"};
-  std::string material = "mortar", out, resolution = "coarse";
+  std::string material = "mortar", sample, out, resolution = "coarse";
   double target_md = 0, side = 0, rmin = 0, sx = -1, sy = -1, tol = 0.01;
   std::uint64_t seed = 1;
   app.add_option("--material", material, "sandstone1, sandstone2, mortar (any SPEC §2 material)");
+  app.add_option("--sample", sample, "SPEC R3 sample whose material, side, stresses and permeability are the defaults");
   app.add_option("--target-md", target_md, "target permeability [md] (default: the material's SPEC R3 value)");
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--side", side, "square specimen side [m]");
@@ -43,14 +47,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "packing seed");
   CLI11_PARSE(app, argc, argv);
   try {
+    // the named SPEC R3 sample, else the first confined one of this material, sets the defaults
+    const ex::hf_sample* smp = sample.empty() ? nullptr : &ex::hf_sample_by_name(sample);
+    if (smp) material = std::string(smp->material);
     const auto& mat = specimen::material_by_name(material);
-    // the first SPEC R3 sample of this material sets the defaults
-    const ex::hf_sample* smp = nullptr;
     for (const auto& s : ex::hf_samples)
-      if (s.material == mat.name) {
-        smp = &s;
-        break;
-      }
+      if (!smp && s.material == mat.name && s.sigma_H > 0) smp = &s;
     if (side <= 0) side = smp ? smp->side : 0.05;
     if (target_md <= 0) {
       if (!smp) throw invalid_parameter("hfdem: parameter 'target-md' is required for " + std::string(mat.name));
@@ -111,6 +113,7 @@ int main(int argc, char** argv) {
     }
     j["runs"] = runs;
     j["permeameter_runs"] = double(cal.runs.size());
+    j["sample"] = smp ? std::string(smp->name) : std::string();
     j["side_m"] = side;
     j["r_min_m"] = rmin;
     j["particles"] = double(sim.particles.size());
