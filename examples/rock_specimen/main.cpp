@@ -45,13 +45,14 @@ int main(int argc, char** argv) {
     simulation<specimen::genesis_model> sim;
     specimen::genesis_report rep;
     io::progress_reporter progress({.total = double(4 * p.loose_cycles + p.stress_iterations * p.stress_cycles +
-                                                    p.servo_cycles),
+                                                    2 * p.servo_cycles),
                                     .quiet = quiet, .label = "rock_specimen " + material});
     auto v = specimen::generate(sim, mat, p, rep, [&](std::string_view, const auto& s) {
       progress.update(s.step_count, double(s.time));
     });
     progress.finish();
     const double t_genesis = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto st0 = specimen::wall_stresses(sim, v);  // at sigma_0, after the floater stage
     const auto conf = specimen::install_confinement(sim, v, confinement, confinement, p);
     const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto st = specimen::wall_stresses(sim, v);
@@ -70,11 +71,20 @@ int main(int argc, char** argv) {
     j["contacts"] = double(specimen::active_contacts(sim));
     j["bonds"] = double(sim.bond_count());
     j["porosity"] = specimen::porosity(sim, v);
+    j["porosity_interior"] = rep.porosity_interior;  // p.porosity_inset R_max in from the walls
+    j["porosity_inset_rmax"] = p.porosity_inset;
     j["porosity_target"] = p.porosity;
+    j["porosity_attempts"] = double(rep.attempts);
+    j["floaters_initial"] = double(rep.floaters_initial);
+    j["floaters_seated"] = double(rep.floaters_enlarged);
     j["floaters"] = double(rep.floaters);
     j["floaters_removed"] = double(rep.floaters_removed);
     j["floater_fraction"] = double(rep.floaters) / double(sim.particles.size());
     j["cracks_during_confinement"] = double(sim.cracks.events.size());
+    auto ws0 = io::json_value::array();
+    for (double s : st0) ws0.push_back(s / 1e6);
+    j["wall_stress_sigma0_MPa"] = ws0;
+    j["sigma0_MPa"] = p.sigma0 / 1e6;
     auto ws = io::json_value::array();
     for (double s : st) ws.push_back(s / 1e6);
     j["wall_stress_MPa"] = ws;
@@ -94,9 +104,12 @@ int main(int argc, char** argv) {
                           out + "/specimen.png"},
                          {.quiet = quiet}))
       if (!quiet) std::fprintf(stderr, "rock_specimen: wrote %s/specimen.png\n", out.c_str());
-    std::printf("%s seed %llu: %zu discs, %zu bonds, porosity %.4f, walls %.3f %.3f %.3f %.3f MPa, %.1f s\n",
+    std::printf("%s seed %llu: %zu discs, %zu bonds, porosity %.4f (interior %.4f, attempt %d), floaters %zu -> %zu, "
+                "walls at sigma_0 %.3f %.3f %.3f %.3f, confined %.3f %.3f %.3f %.3f MPa, %.1f s\n",
                 std::string(mat.name).c_str(), (unsigned long long)seed, sim.particles.size(), sim.bond_count(),
-                specimen::porosity(sim, v), st[0] / 1e6, st[1] / 1e6, st[2] / 1e6, st[3] / 1e6, wall_time);
+                specimen::porosity(sim, v), rep.porosity_interior, rep.attempts, rep.floaters_initial, rep.floaters,
+                st0[0] / 1e6, st0[1] / 1e6, st0[2] / 1e6, st0[3] / 1e6, st[0] / 1e6, st[1] / 1e6, st[2] / 1e6,
+                st[3] / 1e6, wall_time);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rock_specimen: %s\n", e.what());
     return 1;

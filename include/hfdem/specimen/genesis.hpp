@@ -4,11 +4,13 @@
 /// at random non-overlapping positions, expanded by m_R = sqrt((1 - n_t)/(1 - n_0)) and cycled
 /// frictionless to equilibrium; (2) a small isotropic stress sigma_0 installed with the servo
 /// walls (by radius change, then the servos); (3) floaters (< n_f contacts within the bond
-/// gap) counted (optional enlargement, off by default); (4) parallel bonds installed with the
-/// material's properties (MODEL.md §3.2); then, separately, the confinement of the test
-/// installed with the servos (install_confinement). Each step is a free function on a
-/// simulation<M>; generate() runs steps 1-4. Every random draw comes from one hfdem::rng seeded
-/// by genesis_params::seed, so a seed fixes the specimen bit for bit.
+/// gap) eliminated by seating each in its cage (enlarge and nudge, enlarge_floaters); steps
+/// 1-3 drawn again while the interior porosity misses n_t by more than the tolerance;
+/// (4) parallel bonds installed with the material's properties (MODEL.md §3.2); then,
+/// separately, the confinement of the test installed with the servos (install_confinement).
+/// Each step is a free function on a simulation<M>; generate() runs steps 1-4. Every random
+/// draw comes from one hfdem::rng seeded by genesis_params::seed, so a seed fixes the
+/// specimen bit for bit.
 ///
 /// Speed: quasi-static, so a model with integrate::density_scaling (dt = 1, time meaningless)
 /// converges in far fewer cycles than the critical step; `genesis_model` is the default 2D
@@ -29,6 +31,7 @@
 #include <cstdint>
 #include <limits>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hfdem::specimen {
@@ -44,15 +47,25 @@ struct genesis_params {
   double height = 95.25e-3;   ///< vessel height [m], > 0
   double r_min = 0.3e-3;      ///< smallest radius R_min [m], > 0 (SPEC.md §2)
   double ratio = 1.66;        ///< R_max / R_min [-], >= 1 (SPEC.md §2)
-  /// Target porosity n_t [-] in (0, 1) that sets the disc count and the expansion (MODEL.md §6
-  /// step 1, PFC2D practice 0.16). A frictionless packing cannot end below its jamming porosity
-  /// (about 0.16-0.17 for this size range): the servo stage lets the box follow the packing.
+  /// Target porosity n_t [-] in (0, 1) (MODEL.md §6 step 1, PFC2D practice 0.16): sets the disc
+  /// count and the expansion, and is the target of the interior porosity (porosity_inset). A
+  /// frictionless packing ends at its jamming porosity (interior about 0.16 +- 0.005 for this
+  /// size range), so targets far from that are not reached (report.porosity_interior says).
   double porosity = 0.16;
+  /// Interior region of the porosity measurement: the box less this many R_max on every side
+  /// [-], >= 0 (PFC practice: measure away from the walls, whose first layer is loose).
+  double porosity_inset = 2.0;
+  double porosity_tolerance = 0.005;  ///< accepted |n_interior - n_t| [-], > 0
+  int porosity_attempts = 4;          ///< packings drawn at most to meet the tolerance [-], >= 1
   std::uint64_t seed = 1;     ///< seed of the one generator of the whole genesis
   double sigma0 = 0.1e6;      ///< isotropic locked-in stress sigma_0 [Pa], > 0 (MODEL.md §6 step 2)
   /// A disc with fewer contacts within the bond gap (walls included) is a floater n_f [-], >= 1.
   int floater_contacts = 3;
-  int floater_rounds = 0;     ///< enlargement passes [-], >= 0 (0: floaters only counted)
+  /// Floater passes [-], >= 0 (0: floaters only counted); see enlarge_floaters and generate.
+  int floater_rounds = 2;
+  /// Overlap given to each contact of an enlarged floater, as a fraction of the mean overlap of
+  /// the loaded contacts at sigma_0 [-], >= 0.
+  double floater_overlap = 0.5;
   /// Floating-particle removal: discs with fewer than this many near contacts (walls
   /// included) after the floater stage are deleted [-], >= 0 (0, the default: none removed;
   /// 1: the discs that touch nothing, which no bond could hold — in small boxes near jamming
@@ -75,7 +88,7 @@ struct genesis_params {
   double sigma0_tolerance = 0.05;
   std::uint64_t loose_cycles = 1000;  ///< cycles per stage while the packing is loose (expansion) [-], >= 1
   std::uint64_t stress_cycles = 800;  ///< cycle cap of each jammed sigma_0 radius iteration [-], >= 1
-  std::uint64_t servo_cycles = 1000;  ///< cycle cap of the sigma_0 wall equalisation [-], >= 1
+  std::uint64_t servo_cycles = 3000;  ///< cycle cap of each sigma_0 wall equalisation (after sigma_0, after a floater pass) [-], >= 1
   /// Cycle cap of the confinement (install_confinement) [-], >= 1.
   std::uint64_t max_cycles = 20000;    ///< cycle cap of each equilibrium stage [-], >= 1
   std::uint64_t check_interval = 25;   ///< cycles between equilibrium checks [-], >= 1
@@ -92,9 +105,13 @@ struct genesis_params {
     require_positive("r_min", r_min);
     require_at_least("ratio", ratio, 1.0);
     require_open("porosity", porosity, 0, 1);
+    require_non_negative("porosity_inset", porosity_inset);
+    require_positive("porosity_tolerance", porosity_tolerance);
+    if (porosity_attempts < 1) throw_invalid("porosity_attempts", porosity_attempts, "[1, inf)");
     require_positive("sigma0", sigma0);
     if (floater_contacts < 1) throw_invalid("floater_contacts", floater_contacts, "[1, inf)");
     if (floater_rounds < 0) throw_invalid("floater_rounds", floater_rounds, "[0, inf)");
+    require_non_negative("floater_overlap", floater_overlap);
     if (remove_below_contacts < 0) throw_invalid("remove_below_contacts", remove_below_contacts, "[0, inf)");
     require_open("initial_radius_factor", initial_radius_factor, 0, 1.0 + 1e-12);
     require_non_negative("loose_margin", loose_margin);
@@ -118,6 +135,8 @@ struct genesis_params {
     // The box must hold a few of the largest discs across.
     if (std::min(width, height) < 4 * ratio * r_min)
       throw_invalid("width, height (smaller side)", std::min(width, height), "[4 ratio r_min, inf)");
+    if (std::min(width, height) <= 2 * porosity_inset * ratio * r_min)
+      throw_invalid("porosity_inset", porosity_inset, "[0, min(width, height) / (2 ratio r_min))");
   }
 };
 
@@ -137,10 +156,16 @@ struct genesis_report {
   double expansion_multiplier = 0;         ///< m_R (MODEL.md §6 step 1)
   double radius_multiplier = 1;            ///< product of the sigma_0 radius changes (undone by scaling the assembly)
   double porosity_expanded = 0;            ///< after expansion, fixed vessel
-  double porosity = 0;                     ///< after sigma_0 and floater elimination
+  double porosity_sigma0 = 0;              ///< whole vessel after sigma_0, before the floaters
+  double porosity_interior_sigma0 = 0;     ///< interior (porosity_inset R_max in from the walls) after sigma_0
+  double porosity = 0;                     ///< whole vessel after sigma_0 and floater elimination
+  double porosity_interior = 0;            ///< interior, after floater elimination: the porosity compared with n_t
+  int attempts = 1;                        ///< packing attempt kept (1: the first met the porosity tolerance)
   std::size_t floaters_initial = 0;        ///< before elimination
   std::size_t floaters = 0;                ///< after elimination
   std::size_t floaters_enlarged = 0;       ///< enlargements done (a disc may count in several rounds)
+  std::size_t floaters_too_big = 0;        ///< last pass: floaters whose cage needs a disc > R_max
+  std::size_t floaters_stuck = 0;          ///< last pass: floaters with no 3-contact circle nearby
   std::size_t floaters_removed = 0;        ///< discs deleted by floating-particle removal
   std::size_t lost = 0;                    ///< discs found outside the vessel and removed
   std::size_t bonds = 0;
@@ -163,13 +188,18 @@ struct disc_grid {
   int ix(double x) const { return std::clamp(int(std::floor((x - x0) / cell)), 0, nx - 1); }
   int iy(double y) const { return std::clamp(int(std::floor((y - y0) / cell)), 0, ny - 1); }
   void insert(double x, double y, std::uint32_t i) { cells[std::size_t(iy(y)) * nx + ix(x)].push_back(i); }
+  /// Calls f(j) for every disc in the (2 reach + 1)^2 cells around (x, y).
+  template <class F>
+  void near(double x, double y, int reach, F&& f) const {
+    const int cx = ix(x), cy = iy(y);
+    for (int b = std::max(0, cy - reach); b <= std::min(ny - 1, cy + reach); ++b)
+      for (int a = std::max(0, cx - reach); a <= std::min(nx - 1, cx + reach); ++a)
+        for (std::uint32_t j : cells[std::size_t(b) * nx + a]) f(j);
+  }
   /// Calls f(j) for every disc in the 3 x 3 cells around (x, y).
   template <class F>
   void near(double x, double y, F&& f) const {
-    const int cx = ix(x), cy = iy(y);
-    for (int b = std::max(0, cy - 1); b <= std::min(ny - 1, cy + 1); ++b)
-      for (int a = std::max(0, cx - 1); a <= std::min(nx - 1, cx + 1); ++a)
-        for (std::uint32_t j : cells[std::size_t(b) * nx + a]) f(j);
+    near(x, y, 1, std::forward<F>(f));
   }
 };
 
@@ -371,42 +401,181 @@ std::vector<std::size_t> find_floaters(simulation<M>& sim, const rectangle_vesse
   return out;
 }
 
-/// \brief Floater enlargement (MODEL.md §6 step 3): each floater's radius grows until its
-/// n_f-th nearest neighbour surface (discs in the 3 x 3 cells of a 2 R_max grid, and the
-/// vessel walls) is at gap -overlap [m], i.e. within the bond interval; capped at
-/// R_max = ratio R_min. The added overlap is tiny, so the packing stays in equilibrium.
-/// Returns the number of discs enlarged.
+/// Mean overlap (-gap) of the loaded disc–disc contacts [m] (0 when none).
 template <class M>
-std::size_t enlarge_floaters(simulation<M>& sim, const rectangle_vessel& v, const genesis_params& p,
-                             const std::vector<std::size_t>& floaters, double overlap) {
-  if (floaters.empty()) return 0;
+double mean_overlap(simulation<M>& sim) {
+  double s = 0;
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < sim.contacts.size(); ++c) {
+    if (!(sim.contacts.fn[c] > 0)) continue;
+    const auto [i, j] = sim.contacts.pair[c];
+    const double g = sim.pair_kinematics(i, j, 0).gap();
+    if (g < 0) s -= g, ++n;
+  }
+  return n ? s / double(n) : 0.0;
+}
+
+namespace detail {
+
+/// A bound of an empty circle around a floater: a disc (centre c, radius r) or a wall line
+/// {x : n . x = e} with n the unit normal into the box. Coordinates relative to the floater.
+struct cage_bound {
+  bool wall = false;
+  double cx = 0, cy = 0, r = 0;  // disc
+  double nx = 0, ny = 0, e = 0;  // wall
+  /// Clearance of the circle (x, y, rho) from this bound (< 0: overlap) [m].
+  double clearance(double x, double y, double rho) const {
+    return wall ? nx * x + ny * y - e - rho : std::hypot(x - cx, y - cy) - r - rho;
+  }
+  /// Unit normal of the bound at its closest point to (x, y), pointing to (x, y).
+  void normal(double x, double y, double& ox, double& oy) const {
+    if (wall) {
+      ox = nx, oy = ny;
+    } else {
+      const double d = std::hypot(x - cx, y - cy);
+      ox = (x - cx) / d, oy = (y - cy) / d;
+    }
+  }
+  /// The tangency condition as a row a . (x, y) + a_rho rho = b, linear after subtracting the
+  /// disc bound `d` (for a wall it is linear already).
+  void row(const cage_bound& d, double& ax, double& ay, double& ar, double& b) const {
+    if (wall) {
+      ax = nx, ay = ny, ar = -1, b = e;
+    } else {
+      ax = 2 * (cx - d.cx), ay = 2 * (cy - d.cy), ar = 2 * (r - d.r);
+      b = cx * cx + cy * cy - d.cx * d.cx - d.cy * d.cy - r * r + d.r * d.r;
+    }
+  }
+};
+
+/// \brief Circles tangent (externally) to three bounds, at least one of them a disc
+/// (Apollonius): two tangency rows minus the disc's give (x, y) linear in rho, the disc's
+/// equation |x - c|^2 = (r + rho)^2 then a quadratic in rho. Calls f(x, y, rho) per root rho > 0
+/// that is a stable seat: the three contact normals (bound to circle) span the plane
+/// positively, so pushes along them balance with all three in compression (the circle is wedged).
+template <class F>
+void tangent_circles(const cage_bound& a, const cage_bound& b, const cage_bound& c, F&& f) {
+  const cage_bound* d = !a.wall ? &a : !b.wall ? &b : !c.wall ? &c : nullptr;
+  if (!d) return;
+  const cage_bound* o[2];
+  int k = 0;
+  for (const cage_bound* q : {&a, &b, &c})
+    if (q != d) o[k++] = q;
+  double m[2][2], ar[2], rhs[2];
+  for (int i = 0; i < 2; ++i) o[i]->row(*d, m[i][0], m[i][1], ar[i], rhs[i]);
+  const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+  const double scale = std::abs(m[0][0] * m[1][1]) + std::abs(m[0][1] * m[1][0]);
+  if (!(std::abs(det) > 1e-9 * scale)) return;
+  // (x, y) = A + B rho from m (x, y) = rhs - ar rho.
+  const double ax = (rhs[0] * m[1][1] - m[0][1] * rhs[1]) / det, ay = (m[0][0] * rhs[1] - rhs[0] * m[1][0]) / det;
+  const double bx = -(ar[0] * m[1][1] - m[0][1] * ar[1]) / det, by = -(m[0][0] * ar[1] - ar[0] * m[1][0]) / det;
+  const double px = ax - d->cx, py = ay - d->cy;
+  const double qa = bx * bx + by * by - 1, qb = 2 * (bx * px + by * py - d->r), qc = px * px + py * py - d->r * d->r;
+  auto emit = [&](double rho) {
+    if (!(rho > 0 && std::isfinite(rho))) return;
+    const double x = ax + bx * rho, y = ay + by * rho;
+    double n[3][2];
+    a.normal(x, y, n[0][0], n[0][1]);
+    b.normal(x, y, n[1][0], n[1][1]);
+    c.normal(x, y, n[2][0], n[2][1]);
+    const double s0 = n[0][0] * n[1][1] - n[0][1] * n[1][0];
+    const double s1 = n[1][0] * n[2][1] - n[1][1] * n[2][0];
+    const double s2 = n[2][0] * n[0][1] - n[2][1] * n[0][0];
+    if ((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0)) f(x, y, rho);
+  };
+  if (std::abs(qa) < 1e-12) {
+    if (qb != 0) emit(-qc / qb);
+    return;
+  }
+  const double disc = qb * qb - 4 * qa * qc;
+  if (disc < 0) return;
+  const double s = std::sqrt(disc);
+  const double q = -0.5 * (qb + std::copysign(s, qb));  // stable roots q / qa and qc / q
+  emit(q / qa);
+  if (q != 0) emit(qc / q);
+}
+
+}  // namespace detail
+
+/// What one floater pass did.
+struct floater_pass {
+  std::size_t moved = 0;    ///< floaters given the largest empty circle of their cage
+  std::size_t too_big = 0;  ///< floaters whose nearest 3-contact circle is larger than R_max (left as they were)
+  std::size_t stuck = 0;    ///< floaters with no such circle at least their size nearby (left as they were)
+};
+
+/// \brief Floater elimination (MODEL.md §6 step 3) by enlarging and nudging: each floater in
+/// turn (seeing the floaters already placed) is moved to the nearest circle (within 2 R_max)
+/// that touches three of its bounds (neighbour discs within two 2 R_max grid cells, vessel
+/// walls), is wedged by them (detail::tangent_circles) and overlaps none
+/// (the Apollonius circles of every triple of its 12 nearest bounds), and given that radius
+/// plus `overlap` [m], so it has exactly three contacts with that overlap. Circles smaller than
+/// the floater (it never shrinks) or larger than R_max = ratio R_min (the radius range is kept)
+/// are not used; the floater then stays. The neighbours do not move, so the network and its
+/// stress are untouched up to the small added contact forces.
+template <class M>
+floater_pass enlarge_floaters(simulation<M>& sim, const rectangle_vessel& v, const genesis_params& p,
+                              const std::vector<std::size_t>& floaters, double overlap) {
+  require_non_negative("overlap", overlap);
+  floater_pass out;
+  if (floaters.empty()) return out;
   const vessel_box b = box_of(sim, v);
   const double rmax = p.ratio * p.r_min;
   detail::disc_grid grid(b.x0, b.y0, b.x1, b.y1, 2 * rmax);
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
     grid.insert(sim.particles.position[i].x(), sim.particles.position[i].y(), static_cast<std::uint32_t>(i));
-  // One floater at a time, each seeing the radii already grown (two neighbouring floaters must
-  // not both grow into the same gap).
-  std::vector<double> gaps;
-  std::size_t changed = 0;
+  constexpr std::size_t nearest = 12;
+  std::vector<detail::cage_bound> bounds;
+  std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t i : floaters) {
-    const auto& x = sim.particles.position[i];
-    const double r = sim.particles.radius[i];
-    gaps.clear();
-    grid.near(x.x(), x.y(), [&](std::uint32_t j) {
-      if (j != i) gaps.push_back((sim.particles.position[j] - x).norm() - r - sim.particles.radius[j]);
+    const double xi = sim.particles.position[i].x(), yi = sim.particles.position[i].y();
+    const double ri = sim.particles.radius[i];
+    bounds.clear();
+    grid.near(xi, yi, 2, [&](std::uint32_t j) {
+      if (j == i) return;
+      bounds.push_back({.cx = double(sim.particles.position[j].x()) - xi, .cy = double(sim.particles.position[j].y()) - yi,
+                        .r = double(sim.particles.radius[j])});
     });
-    for (double w : {x.x() - b.x0, b.x1 - x.x(), x.y() - b.y0, b.y1 - x.y()}) gaps.push_back(w - r);
-    const std::size_t kth = std::min<std::size_t>(std::size_t(p.floater_contacts), gaps.size()) - 1;
-    std::nth_element(gaps.begin(), gaps.begin() + kth, gaps.end());
-    const double r_new = std::min(rmax, r + std::max(0.0, gaps[kth] + overlap));
-    if (r_new > r) {
-      sim.particles.set_radius(i, r_new);
-      ++changed;
+    bounds.push_back({.wall = true, .nx = 1, .ny = 0, .e = b.x0 - xi});
+    bounds.push_back({.wall = true, .nx = -1, .ny = 0, .e = -(b.x1 - xi)});
+    bounds.push_back({.wall = true, .nx = 0, .ny = 1, .e = b.y0 - yi});
+    bounds.push_back({.wall = true, .nx = 0, .ny = -1, .e = -(b.y1 - yi)});
+    order.clear();
+    for (std::size_t k = 0; k < bounds.size(); ++k) order.push_back({bounds[k].clearance(0, 0, 0), k});
+    const std::size_t nb = std::min(nearest, order.size());
+    std::partial_sort(order.begin(), order.begin() + nb, order.end());
+    const double tol = 1e-9 * p.r_min;  // tangency round-off allowed
+    double best_d = std::numeric_limits<double>::infinity(), bx = 0, by = 0, brho = 0;
+    bool too_big = false;
+    for (std::size_t a = 0; a < nb; ++a)
+      for (std::size_t c = a + 1; c < nb; ++c)
+        for (std::size_t e = c + 1; e < nb; ++e)
+          detail::tangent_circles(bounds[order[a].second], bounds[order[c].second], bounds[order[e].second],
+                                  [&](double x, double y, double rho) {
+                                    if (rho < ri) return;
+                                    // Within 2 R_max, a seat (radius <= R_max) lies inside the searched cells.
+                                    const double d = std::hypot(x, y);
+                                    if (d >= best_d || d > 2 * rmax) return;
+                                    for (const auto& q : bounds)
+                                      if (q.clearance(x, y, rho) < -tol) return;
+                                    if (rho + overlap > rmax) {
+                                      too_big = true;
+                                      return;
+                                    }
+                                    best_d = d, bx = x, by = y, brho = rho;
+                                  });
+    if (!std::isfinite(best_d)) {
+      ++(too_big ? out.too_big : out.stuck);
+      continue;
     }
+    sim.particles.position[i] = {xi + bx, yi + by};
+    sim.particles.reference[i] = sim.particles.position[i];
+    sim.particles.velocity[i].setZero();
+    sim.particles.set_radius(i, brho + overlap);
+    ++out.moved;
   }
-  if (changed) sim.invalidate();
-  return changed;
+  if (out.moved) sim.invalidate();
+  return out;
 }
 
 /// \brief Mean stress p = tr(sigma)/2 of the disc–disc contacts in the vessel box,
@@ -485,9 +654,12 @@ double install_stress_by_radius(simulation<M>& sim, const rectangle_vessel& v, c
 
 /// \brief Genesis steps 1-4 of MODEL.md §6 in an empty simulation: vessel, discs, expansion,
 /// sigma_0, floaters, bonds. The contact settings are the material's (contact_params) with
-/// friction 0 until the bonds are installed; the search skin is skin R_min. Returns the
-/// vessel (servos active at sigma_0 at the end) and fills `report`. progress(stage, sim) is
-/// called at every equilibrium check, stage one of "packing", "stress", "floaters".
+/// friction 0 until the bonds are installed; the search skin is skin R_min. Steps 1-3 are one
+/// packing attempt; when its interior porosity (porosity_interior, inset porosity_inset R_max)
+/// is more than porosity_tolerance from n_t, the packing is drawn again from the same
+/// generator (up to porosity_attempts packings; the closest is kept). Returns the vessel
+/// (servos active at sigma_0 at the end) and fills `report`. progress(stage, sim) is called at
+/// every equilibrium check, stage one of "packing", "stress", "floaters".
 template <class M, class Progress>
 rectangle_vessel generate(simulation<M>& sim, const material& mat, const genesis_params& p, genesis_report& report,
                           Progress&& progress) {
@@ -495,7 +667,6 @@ rectangle_vessel generate(simulation<M>& sim, const material& mat, const genesis
   p.validate();
   if (!sim.particles.empty() || !sim.walls.empty())
     throw_invalid("particles in the simulation before generate", double(sim.particles.size()), "[0, 0]");
-  report = {};
   rng g(p.seed);
 
   auto settings = sim.settings;
@@ -503,72 +674,120 @@ rectangle_vessel generate(simulation<M>& sim, const material& mat, const genesis
   settings.contact.contact.fric = 0;  // frictionless genesis (MODEL.md §6 step 1)
   settings.search.skin = p.skin * p.r_min;
   sim.configure(settings);
-
-  rectangle_vessel v = add_vessel(sim, {.width = p.width, .height = p.height, .servo_alpha = p.servo_alpha});
-  // Disc–wall stiffness for the servo gain before the first estimate: the ball-series value t E_c.
-  for (std::size_t s : v.servo) sim.servos[s].kn_wall = mat.emod * double(sim.particles.thickness);
-
-  // Step 1: reduced-size placement, staged expansion to n_t, frictionless cycling.
-  report.overlapping_placements = place_discs(sim, v, p, mat.density, g);
-  detail::inertia_floor(sim, std::max(mat.emod, mat.pb_emod));
-  report.particles = sim.particles.size();
-  report.initial_porosity = porosity(sim, v);
-  const double n_loose = p.porosity + p.loose_margin;
-  report.expansion_multiplier = expansion_multiplier(sim, v, n_loose);
-  const double stage_m = std::pow(report.expansion_multiplier, 1.0 / p.expansion_stages);
+  const simulation<M> blank = sim;  // the empty, configured simulation each attempt starts from
+  const double emod_floor = std::max(mat.emod, mat.pb_emod);
+  const double rmax = p.ratio * p.r_min;
+  const double gap = p.bond_gap * p.r_min;
   auto stage_progress = [&](const char* stage) {
     return [&progress, stage](const simulation<M>& s) { progress(std::string_view(stage), s); };
   };
-  double radius_factor = p.initial_radius_factor;  // current radius / drawn radius
-  for (int k = 0; k < p.expansion_stages; ++k) {
-    const double m = k + 1 == p.expansion_stages ? expansion_multiplier(sim, v, n_loose) : stage_m;  // last: exact
-    scale_radii(sim, m);
-    radius_factor *= m;
-    detail::inertia_floor(sim, std::max(mat.emod, mat.pb_emod));
-    report.packing = equilibrate(sim, v, p, p.loose_cycles, p.sigma0_tolerance, stage_progress("packing"));
-    report.cycles += report.packing.cycles;
-  }
-  report.porosity_expanded = porosity(sim, v);
 
-  // Step 2: sigma_0 by radius change in the fixed vessel, then the assembly is scaled back so
-  // the radii keep their distribution (stresses unchanged), then the servos equalise the walls.
-  const double emod_floor = std::max(mat.emod, mat.pb_emod);
-  report.radius_multiplier =
-      install_stress_by_radius(sim, v, p, emod_floor, p.stress_iterations, report.stress, stage_progress("stress"));
-  report.cycles += report.stress.cycles;
-  radius_factor *= report.radius_multiplier;
-  if (radius_factor != 1.0) scale_assembly(sim, v, 1.0 / radius_factor);
-  detail::inertia_floor(sim, emod_floor);
-  set_vessel_stress(sim, v, p.sigma0, p.sigma0);
-  report.stress = equilibrate(sim, v, p, p.servo_cycles, p.sigma0_tolerance, stage_progress("stress"));
-  report.cycles += report.stress.cycles;
-  report.lost = remove_lost(sim, v);
+  // Steps 1-3 in the empty simulation `sim`; returns the vessel and fills `r`.
+  auto attempt = [&](genesis_report& r) {
+    rectangle_vessel v = add_vessel(sim, {.width = p.width, .height = p.height, .servo_alpha = p.servo_alpha});
+    // Disc–wall stiffness for the servo gain before the first estimate: the ball-series value t E_c.
+    for (std::size_t s : v.servo) sim.servos[s].kn_wall = mat.emod * double(sim.particles.thickness);
 
-  // Step 3: floaters, counted with the bond interval and enlarged to touch n_f neighbours.
-  const double gap = p.bond_gap * p.r_min;
-  auto floaters = find_floaters(sim, v, p.floater_contacts, gap);
-  report.floaters_initial = floaters.size();
-  for (int round = 0; round < p.floater_rounds && !floaters.empty(); ++round) {
-    const std::size_t changed = enlarge_floaters(sim, v, p, floaters, 0.5 * gap);
-    if (changed == 0) break;
-    report.floaters_enlarged += changed;
-    floaters = find_floaters(sim, v, p.floater_contacts, gap);
-  }
-  if (p.remove_below_contacts > 0) {
-    // Floating-particle removal: a disc touching nothing carries no load and gets no bond.
-    const auto loose = find_floaters(sim, v, p.remove_below_contacts, gap);
-    if (!loose.empty()) {
-      std::vector<bool> keep(sim.particles.size(), true);
-      for (std::size_t i : loose) keep[i] = false;
-      sim.remove_particles(keep);
-      report.floaters_removed = loose.size();
+    // Step 1: reduced-size placement, staged expansion to n_t, frictionless cycling.
+    r.overlapping_placements = place_discs(sim, v, p, mat.density, g);
+    detail::inertia_floor(sim, emod_floor);
+    r.particles = sim.particles.size();
+    r.initial_porosity = porosity(sim, v);
+    const double n_loose = p.porosity + p.loose_margin;
+    r.expansion_multiplier = expansion_multiplier(sim, v, n_loose);
+    const double stage_m = std::pow(r.expansion_multiplier, 1.0 / p.expansion_stages);
+    double radius_factor = p.initial_radius_factor;  // current radius / drawn radius
+    for (int k = 0; k < p.expansion_stages; ++k) {
+      const double m = k + 1 == p.expansion_stages ? expansion_multiplier(sim, v, n_loose) : stage_m;  // last: exact
+      scale_radii(sim, m);
+      radius_factor *= m;
+      detail::inertia_floor(sim, emod_floor);
+      r.packing = equilibrate(sim, v, p, p.loose_cycles, p.sigma0_tolerance, stage_progress("packing"));
+      r.cycles += r.packing.cycles;
+    }
+    r.porosity_expanded = porosity(sim, v);
+
+    // Step 2: sigma_0 by radius change in the fixed vessel, then the assembly is scaled back so
+    // the radii keep their distribution (stresses unchanged), then the servos equalise the walls.
+    r.radius_multiplier =
+        install_stress_by_radius(sim, v, p, emod_floor, p.stress_iterations, r.stress, stage_progress("stress"));
+    r.cycles += r.stress.cycles;
+    radius_factor *= r.radius_multiplier;
+    if (radius_factor != 1.0) scale_assembly(sim, v, 1.0 / radius_factor);
+    detail::inertia_floor(sim, emod_floor);
+    set_vessel_stress(sim, v, p.sigma0, p.sigma0);
+    r.stress = equilibrate(sim, v, p, p.servo_cycles, p.sigma0_tolerance, stage_progress("stress"));
+    r.cycles += r.stress.cycles;
+    r.lost = remove_lost(sim, v);
+    r.porosity_sigma0 = porosity(sim, v);
+    r.porosity_interior_sigma0 = porosity_interior(sim, v, p.porosity_inset * rmax);
+
+    // Step 3: floaters (< n_f contacts within the bond interval) seated in their cages. Each
+    // pass seats every floater; between passes the servos re-equilibrate at sigma_0 (at this
+    // tiny stress the network creeps by a few overlaps, so a few seated floaters come loose
+    // and are seated again); the last pass is not cycled: the bonds (step 4) lock it in.
+    auto floaters = find_floaters(sim, v, p.floater_contacts, gap);
+    r.floaters_initial = floaters.size();
+    for (int round = 0; round < p.floater_rounds && !floaters.empty(); ++round) {
+      const auto pass = enlarge_floaters(sim, v, p, floaters, p.floater_overlap * mean_overlap(sim));
+      r.floaters_too_big = pass.too_big;
+      r.floaters_stuck = pass.stuck;
+      r.floaters_enlarged += pass.moved;
+      if (pass.moved == 0) break;
+      detail::inertia_floor(sim, emod_floor);
+      if (round + 1 < p.floater_rounds) {
+        r.stress = equilibrate(sim, v, p, p.servo_cycles, p.sigma0_tolerance, stage_progress("floaters"));
+        r.cycles += r.stress.cycles;
+        r.lost += remove_lost(sim, v);
+      }
       floaters = find_floaters(sim, v, p.floater_contacts, gap);
     }
+    if (p.remove_below_contacts > 0) {
+      // Floating-particle removal: a disc touching nothing carries no load and gets no bond.
+      const auto loose = find_floaters(sim, v, p.remove_below_contacts, gap);
+      if (!loose.empty()) {
+        std::vector<bool> keep(sim.particles.size(), true);
+        for (std::size_t i : loose) keep[i] = false;
+        sim.remove_particles(keep);
+        r.floaters_removed = loose.size();
+        floaters = find_floaters(sim, v, p.floater_contacts, gap);
+      }
+    }
+    detail::inertia_floor(sim, emod_floor);
+    r.floaters = floaters.size();
+    r.particles = sim.particles.size();
+    r.porosity = porosity(sim, v);
+    r.porosity_interior = porosity_interior(sim, v, p.porosity_inset * rmax);
+    return v;
+  };
+
+  // Re-targeting: a packing jams at its own porosity (about n_t +- 0.005 interior for a few
+  // hundred discs, whatever the expansion target), so a packing outside the tolerance is
+  // drawn again; the closest attempt is kept (rebuilt from its generator state).
+  std::uint64_t cycles = 0;
+  rectangle_vessel v{};
+  rng best_state = g;
+  double best_miss = std::numeric_limits<double>::infinity();
+  int best_attempt = 0;
+  for (int a = 1; a <= p.porosity_attempts; ++a) {
+    if (a > 1) sim = blank;
+    const rng state = g;
+    report = {};
+    v = attempt(report);
+    cycles += report.cycles;
+    const double miss = std::abs(report.porosity_interior - p.porosity);
+    if (miss < best_miss) best_miss = miss, best_state = state, best_attempt = a;
+    if (miss <= p.porosity_tolerance) break;
+    if (a == p.porosity_attempts && best_attempt != a) {  // rebuild the closest one
+      sim = blank;
+      g = best_state;
+      report = {};
+      v = attempt(report);
+      cycles += report.cycles;
+    }
   }
-  detail::inertia_floor(sim, emod_floor);
-  report.floaters = floaters.size();
-  report.particles = sim.particles.size();
-  report.porosity = porosity(sim, v);
+  report.attempts = best_attempt;
+  report.cycles = cycles;
 
   // Step 4: bonds with the material's properties (friction restored).
   sim.settings.contact = contact_params<typename M::scalar>(mat);

@@ -10,6 +10,7 @@
 #include <hfdem/core/error.hpp>
 #include <hfdem/model/simulation.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -105,6 +106,61 @@ double solid_area(const simulation<M>& sim) {
 template <class M>
 double porosity(const simulation<M>& sim, const rectangle_vessel& v) {
   return 1.0 - solid_area(sim) / box_of(sim, v).area();
+}
+
+namespace detail {
+
+/// \brief Exact area of the disc (centre (cx, cy), radius r) inside the axis-aligned rectangle
+/// [x0, x1] x [y0, y1] [m^2]: the integral over x of the chord clipped to [y0, y1], split where
+/// the chord ends cross y0 or y1 and integrated with the antiderivative of sqrt(r^2 - t^2).
+inline double disc_rectangle_area(double cx, double cy, double r, double x0, double x1, double y0, double y1) {
+  const double a = std::max(x0 - cx, -r), b = std::min(x1 - cx, r);
+  const double c = y0 - cy, d = y1 - cy;
+  if (!(b > a) || !(d > c) || c >= r || d <= -r) return 0;
+  const double r2 = r * r;
+  auto h = [&](double t) { return std::sqrt(std::max(0.0, r2 - t * t)); };
+  // Antiderivative of sqrt(r^2 - t^2).
+  auto H = [&](double t) { return 0.5 * (t * h(t) + r2 * std::asin(std::clamp(t / r, -1.0, 1.0))); };
+  double cut[6] = {a, b, 0, 0, 0, 0};
+  int n = 2;
+  for (double y : {c, d})
+    if (std::abs(y) < r) {
+      const double t = std::sqrt(r2 - y * y);
+      for (double s : {-t, t})
+        if (s > a && s < b) cut[n++] = s;
+    }
+  std::sort(cut, cut + n);
+  double area = 0;
+  for (int k = 0; k + 1 < n; ++k) {
+    const double t0 = cut[k], t1 = cut[k + 1];
+    if (!(t1 > t0)) continue;
+    const double hm = h(0.5 * (t0 + t1));  // the clipping is the same over the whole piece
+    const bool top_h = hm < d, bottom_h = -hm > c;
+    if ((top_h ? hm : d) <= (bottom_h ? -hm : c)) continue;
+    const double hint = H(t1) - H(t0), len = t1 - t0;
+    area += (top_h ? hint : d * len) - (bottom_h ? -hint : c * len);
+  }
+  return area;
+}
+
+}  // namespace detail
+
+/// \brief Porosity of the interior region of the vessel, the box shrunk by `inset` [m] on every
+/// side: 1 - (disc area inside the region, exact disc–rectangle intersections) / region area
+/// (overlaps not subtracted). The PFC practice of measuring porosity away from the walls,
+/// which loosen the packing next to them; inset = 0 gives porosity().
+template <class M>
+double porosity_interior(const simulation<M>& sim, const rectangle_vessel& v, double inset) {
+  require_non_negative("inset", inset);
+  const vessel_box b = box_of(sim, v);
+  const double x0 = b.x0 + inset, x1 = b.x1 - inset, y0 = b.y0 + inset, y1 = b.y1 - inset;
+  if (!(x1 > x0 && y1 > y0)) throw_invalid("inset", inset, "[0, half the shorter side of the box)");
+  double solid = 0;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i) {
+    const auto& x = sim.particles.position[i];
+    solid += detail::disc_rectangle_area(double(x.x()), double(x.y()), double(sim.particles.radius[i]), x0, x1, y0, y1);
+  }
+  return 1.0 - solid / ((x1 - x0) * (y1 - y0));
 }
 
 /// Stress on each wall (bottom, right, top, left) from the last step: sum of its contact
