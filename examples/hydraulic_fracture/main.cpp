@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   std::uint64_t seed = 1, mech = 20, vtk_every = 25, stop_after = 0;
   double pstep = 0.1e6, ufr = 1e-2, omega = 0.25;  // 0.25: sandstone1.2 diverged with 0.5 (docs/validation.md)
-  bool quiet = false, dry = false;
+  bool quiet = false, dry = false, no_void = false;
+  double vcap = ex::hf_params{}.volume_change_cap;
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--resolution", resolution, "coarse (default) or spec (R_min 0.3 mm)");
@@ -188,6 +189,8 @@ int main(int argc, char** argv) {
   app.add_option("--vtk-every", vtk_every, "VTK snapshot every N flow steps (0: none)");
   app.add_option("--seed", seed, "packing seed");
   app.add_flag("--dry-pores", dry, "dry domains are P = 0 sinks until filled (default: saturated at P = 0)");
+  app.add_flag("--no-cavitation-void", no_void, "plain P >= 0 floor instead of the cavitation void (hydraulic_fracture.hpp)");
+  app.add_option("--volume-cap", vcap, "|dV|/V booked per flow step, the rest carried (0: none; hydraulic_fracture.hpp)");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_option("--checkpoint-every", every, "write DIR/checkpoint.hfdem every N flow steps, or every T flow seconds (Ts)");
   app.add_option("--restart", restart, "continue from this checkpoint (same options otherwise)");
@@ -205,6 +208,8 @@ int main(int argc, char** argv) {
     p.pressure_step = pstep;
     p.force_relaxation = omega;
     p.dry_pores = dry;
+    p.cavitation_void = !no_void;
+    p.volume_change_cap = vcap;
     if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
     ex::hydraulic_fracture hf(p);
@@ -249,7 +254,7 @@ int main(int argc, char** argv) {
                        {"time_s", "wellbore_pressure_MPa", "dt_s", "cracks", "cracks_tensile", "cracks_shear",
                         "wellbore_cracks", "mech_steps", "force_ratio", "sigma_x_MPa", "sigma_y_MPa", "injected_m3",
                         "wellbore_storage_m3", "wellbore_outflow_m3", "boundary_outflow_m3", "tip0_m", "tip1_m",
-                        "front0_m", "front1_m", "max_dV_over_V"}, resumed, csv_at);
+                        "front0_m", "front1_m", "max_dV_over_V", "wellbore_void_m3"}, resumed, csv_at);
     std::size_t n = hf.records().size();
     if (!resumed) vtk.write(hf.sim(), 0.0);
     ck::checkpoint_schedule schedule(ck_every);
@@ -271,7 +276,7 @@ int main(int argc, char** argv) {
                                   double(r.shear), double(r.wellbore_cracks), double(r.mech_steps), r.ufr,
                                   r.sigma_x / 1e6, r.sigma_y / 1e6, r.injected, r.wellbore_storage,
                                   r.wellbore_outflow, r.boundary_outflow, r.tip[0], r.tip[1], r.front[0], r.front[1],
-                                  r.max_volume_change});
+                                  r.max_volume_change, r.wellbore_void});
       if (!f_init.set && r.wellbore_cracks > 0) f_init = capture(h);
       if (r.pressure > pmax) {
         pmax = r.pressure;
@@ -395,6 +400,8 @@ int main(int argc, char** argv) {
     j["schedule"] = std::string("quasi-static: density scaling, >= mech_steps damped steps per implicit flow step until force ratio < ufr");
     j["mech_steps"] = double(p.mech_steps);
     j["force_relaxation"] = p.force_relaxation;
+    j["cavitation_void"] = p.cavitation_void;
+    j["volume_change_cap"] = p.volume_change_cap;
     j["dry_pores"] = p.dry_pores;
     j["wet_domains_end"] = double(p.dry_pores ? hf.wet_domains() : hf.pressurised_points().size());
     j["cycles_genesis"] = double(hf.specimen_report().genesis.cycles);
@@ -408,8 +415,11 @@ int main(int argc, char** argv) {
     j["mechanical_steps"] = double(msum);
     const auto& L = hf.flow().state().ledger;
     j["mass_balance_relative_error"] = std::abs(L.imbalance()) / L.scale();
-    j["wellbore_balance_relative_error"] =
-        std::abs(rec.back().injected - rec.back().wellbore_storage - rec.back().wellbore_outflow) / rec.back().injected;
+    // injected + cavitation void = storage + outflow (hydraulic_fracture.hpp, wellbore ledger)
+    j["wellbore_balance_relative_error"] = std::abs(rec.back().injected + rec.back().wellbore_void -
+                                                    rec.back().wellbore_storage - rec.back().wellbore_outflow) /
+                                           rec.back().injected;
+    j["wellbore_void_m3"] = rec.back().wellbore_void;
     j["wall_time_build_s"] = t_build;
     j["wall_time_injection_s"] = t_inject;
     j["wall_time_s"] = wall;

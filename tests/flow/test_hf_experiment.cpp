@@ -37,7 +37,8 @@ struct outcome {
   std::array<double, 2> wing{};  // per wing [rad]
   std::size_t cracks = 0;
   double wellbore_balance = 0, ledger_balance = 0;
-  double injected = 0, storage = 0, outflow = 0;
+  double injected = 0, storage = 0, outflow = 0, wellbore_void = 0, max_void = 0;
+  bool void_non_negative = false;
   bool reached = false;
 };
 
@@ -61,15 +62,20 @@ outcome run(const ex::hf_params& p) {
   o.azimuth = an::angle_to_reference(g.axis);
   for (int k = 0; k < 2; ++k) o.wing[k] = an::angle_to_reference(g.wing[k].azimuth);
   o.cracks = hf.sim().cracks.size();
-  // the wellbore balance at breakdown (before the wellbore can hit the P >= 0 floor)
-  const ex::hf_record* peak = &hf.records().front();
-  for (const auto& r : hf.records())
-    if (r.pressure > peak->pressure) peak = &r;
-  const auto& last = *peak;
+  // the wellbore's balance over the whole run: after breakdown the hole expands faster than it
+  // fills and the P >= 0 floor clips its pressure; the volume it adds is the wellbore's void
+  const auto& last = hf.records().back();
   o.injected = last.injected;
   o.storage = last.wellbore_storage;
   o.outflow = last.wellbore_outflow;
-  o.wellbore_balance = std::abs(last.injected - last.wellbore_storage - last.wellbore_outflow) / last.injected;
+  o.wellbore_void = last.wellbore_void;
+  o.wellbore_balance =
+      std::abs(last.injected + last.wellbore_void - last.wellbore_storage - last.wellbore_outflow) / last.injected;
+  o.void_non_negative = true;
+  for (const auto& r : hf.records()) {
+    o.void_non_negative = o.void_non_negative && r.wellbore_void >= 0;
+    o.max_void = std::max(o.max_void, r.wellbore_void);
+  }
   const auto& L = hf.flow().state().ledger;
   o.ledger_balance = std::abs(L.imbalance()) / L.scale();
   o.reached = hf.reached_time() >= 0;
@@ -86,25 +92,30 @@ const outcome& cached(std::uint64_t seed, ex::notch_direction notch) {
 
 }  // namespace
 
-TEST_CASE("hydraulic_fracture: initiation precedes breakdown; injected = wellbore storage + flow into the specimen") {
+TEST_CASE("hydraulic_fracture: initiation precedes breakdown; injected + void = wellbore storage + flow into the specimen") {
   const auto& o = cached(1, ex::notch_direction::along_sigma_H);
   REQUIRE(o.cracks > 0);
   CHECK(o.reached);
   CHECK(o.ev.initiation_time <= o.ev.breakdown_time);
   CHECK(o.ev.initiation_pressure <= o.ev.breakdown_pressure);
   if (o.first_break_time >= 0) CHECK(o.first_break_time <= o.ev.breakdown_time);
-  // the wellbore's own balance up to breakdown and the solver's ledger of the whole run
-  // (issue 6 item 8: within 1e-6)
+  // the wellbore's own balance (injected + cavitation void = storage + flow into the specimen)
+  // and the solver's ledger, both over the whole run (issue 6 item 8: within 1e-6)
+  MESSAGE("injected " << o.injected << " void " << o.wellbore_void << " (max " << o.max_void << ")" << " storage " << o.storage << " outflow "
+                      << o.outflow << " m^3");
   CHECK(o.wellbore_balance < 1e-6);
   CHECK(o.ledger_balance < 1e-6);
+  CHECK(o.void_non_negative);      // a void is a volume deficit, never negative
+  CHECK(o.max_void > 0);           // the wellbore does cavitate after breakdown (the term is needed)
   CHECK(o.storage > 0);   // both terms are really there
   CHECK(o.outflow > 0);
 }
 
-// KNOWN FAILURE (not resolved, see the report / docs/validation.md): on this 3 cm, R_min 0.6 mm
-// specimen the cracks of seeds 2 and 3 lie at about 90 deg (away from the wellbore), so the
-// check is skipped until the small-specimen rig is fixed; the coarse 10 cm mortar case runs
-// along sigma_H (azimuth -4.8 deg).
+// KNOWN FAILURE (not resolved, docs/validation.md): on this 3 cm, R_min 0.6 mm specimen, after
+// the genesis floater elimination (e358e40), seed 1 gives wings at 21.9 and -7.2 deg (axis 9.0)
+// and seed 2 -14.1 / 1.0 deg (axis -4.2); a 6 cm rig (R_min 0.6 mm, 9 mm wellbore, 1432 discs)
+// gave wings 25.4 / 5.2 deg for seed 1 and took 180 s on the shared machine. Skipped until a rig
+// that is both fast and resolved enough is found.
 TEST_CASE("hydraulic_fracture: with sigma_H = 4 sigma_h and no notch the fracture follows sigma_H within 15 deg (3 seeds)" *
           doctest::skip(true)) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
@@ -120,7 +131,9 @@ TEST_CASE("hydraulic_fracture: with sigma_H = 4 sigma_h and no notch the fractur
 TEST_CASE("hydraulic_fracture: breakdown of the small notched case equals its recorded value within 5 %") {
   // Recorded with this code (seed 1); the tolerance covers compiler/flag differences of the
   // floating-point sums, not model changes.
-  constexpr double recorded = 2.23459e7;  // [Pa], seed 1, recorded 2025 with this code
+  // re-recorded after the genesis floater elimination (e358e40; was 2.23459e7); the cavitation
+  // void and the volume-change cap do not change it (23.9225 MPa with both off)
+  constexpr double recorded = 2.39225e7;  // [Pa], seed 1
   const auto& o = cached(1, ex::notch_direction::along_sigma_H);
   MESSAGE("breakdown " << o.ev.breakdown_pressure << " Pa at " << o.ev.breakdown_time << " s");
   CHECK(o.ev.breakdown_pressure == doctest::Approx(recorded).epsilon(0.05));
@@ -139,6 +152,10 @@ TEST_CASE("hydraulic_fracture: bad scenarios throw invalid_parameter naming the 
   SUBCASE("negative rate") {
     p.injection_rate = -1e-9;
     CHECK_THROWS_WITH_AS(ex::hydraulic_fracture{p}, doctest::Contains("injection_rate"), hfdem::invalid_parameter);
+  }
+  SUBCASE("negative volume-change cap") {
+    p.volume_change_cap = -0.1;
+    CHECK_THROWS_WITH_AS(ex::hydraulic_fracture{p}, doctest::Contains("volume_change_cap"), hfdem::invalid_parameter);
   }
   SUBCASE("unknown sample") {
     CHECK_THROWS_WITH_AS(ex::hf_sample_by_name("granite"), doctest::Contains("sample"), hfdem::invalid_parameter);

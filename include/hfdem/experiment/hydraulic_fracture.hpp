@@ -37,6 +37,23 @@
 /// cavitated pore that closes again is charged K_f dV/V at once, and the coarse mortar run
 /// diverged (pressures of 10^2 MPa, thousands of shear cracks) at 3 MPa.
 ///
+/// Cavitation void (default, `cavitation_void`): the volume the floor adds to a domain
+/// (implicit_solver::floor_added) is that domain's void; the next step books it as a volume
+/// deficit (last_volume lowered by it), so inflow and closure refill it before the pressure rises,
+/// and while a domain has a void its relaxed pressure is 0 (a void has no fluid stiffness, so
+/// nothing needs damping; without this the unconfined sandstone2.5 kept being pushed at 3-6 MPa
+/// by P_r while P = 0). Divergence guard (`volume_change_cap` = 0.02, coupling_params::
+/// max_volume_change): at most |dV| <= 0.02 V booked per flow step, the rest carried, so one
+/// step can raise a fast-closing pore by K_f 0.02 at most (docs/validation.md: it had reached
+/// 1-2 GPa and blown the specimen apart). Both leave the confined breakdowns within 1 %.
+///
+/// Wellbore ledger (issue 6 item 8, hf_record): injected Q dt, storage V_w dP / K_f + dV_w (dV_w
+/// as the solver booked it), outflow through the wellbore's pipes, and the void: after breakdown
+/// the hole and the fracture open faster than the injection fills them and the floor clips the
+/// wellbore's pressure at 0; the volume that clip adds (implicit_solver::floor_added) is the
+/// cavitation void. injected + void = storage + outflow holds to solver precision for the whole
+/// run (the solver's own ledger books the floor of every domain as floor_added).
+///
 /// Dry pores (option): the specimen is dry and drained (SPEC.md §4). With `dry_pores` every domain
 /// but the wellbore starts dry: held at P = 0 (a sink that stores what flows in and does not
 /// react to its mechanical volume change: it holds air, not fluid). Its inflow is summed; when
@@ -116,6 +133,10 @@ struct hf_params {
   bool dry_pores = false;
   /// A free domain at P <= 0 ignores its mechanical volume change for the step (file comment).
   bool zero_pressure_rule = true;
+  /// A domain whose pressure the P >= 0 floor clipped keeps the clipped volume as a void that
+  /// inflow and closure refill before it is pressurised again, and pushes with P_r = 0 while it
+  /// has one (file comment: cavitation void). false = the plain floor (before issue 6 item 8).
+  bool cavitation_void = true;
   // quasi-static mechanics (MODEL.md §8.8)
   std::uint64_t mech_steps = 20;      ///< minimum mechanical steps per flow step [-], >= 1
   std::uint64_t max_mech_steps = 2000;  ///< cap of mechanical steps per flow step [-], >= mech_steps
@@ -126,6 +147,9 @@ struct hf_params {
   double pressure_step = 0.1e6;       ///< target |dP_w| per flow step [Pa], > 0
   double max_volume_change = 0.05;    ///< |dV|/V per flow step above which dt_f is halved [-], > 0
   bool limit_volume_change = false;   ///< apply the |dV|/V rule (off: see the file comment)
+  /// |dV|/V booked per flow step and domain, the rest carried to later steps
+  /// (coupling_params::max_volume_change; file comment: divergence guard) [-], >= 0; 0 = none.
+  double volume_change_cap = 0.02;
   double max_dt_growth = 4.0;         ///< dt_f never exceeds this times the ramp step [-], >= 1
   double min_flow_fraction = 1e-3;    ///< smallest dt_f / ramp step [-], > 0
   // stopping
@@ -158,6 +182,7 @@ struct hf_params {
     require_open("force_relaxation", force_relaxation, 0.0, 1.0 + 1e-12);
     require_positive("pressure_step", pressure_step);
     require_positive("max_volume_change", max_volume_change);
+    require_non_negative("volume_change_cap", volume_change_cap);
     require_at_least("max_dt_growth", max_dt_growth, 1.0);
     require_positive("min_flow_fraction", min_flow_fraction);
     require_positive("boundary_margin", boundary_margin);
@@ -188,6 +213,9 @@ struct hf_record {
   double injected = 0;              ///< cumulative Q_src dt [m^3]
   double wellbore_storage = 0;      ///< cumulative V_w dP / K_f + dV_w [m^3]
   double wellbore_outflow = 0;      ///< cumulative flow from the wellbore into the specimen [m^3]
+  /// Cumulative fluid volume the P >= 0 floor added to the wellbore [m^3] (its cavitation void,
+  /// file comment): injected + wellbore_void = wellbore_storage + wellbore_outflow.
+  double wellbore_void = 0;
   double boundary_outflow = 0;      ///< cumulative outflow into the drained sides [m^3]
   double max_volume_change = 0;     ///< largest |dV|/V of the step [-]
   std::array<double, 2> tip{0, 0};    ///< crack-tip distance of each wing from the centre [m]
@@ -253,6 +281,7 @@ class hydraulic_fracture {
         .wellbore_rate = p_.injection_rate / p_.sample.open_length,  // SPEC.md §4: per unit thickness
     };
     cp.apply_forces = false;  // written here from the relaxed pressures (file comment)
+    cp.max_volume_change = p_.volume_change_cap;  // divergence guard (file comment)
     flow_ = std::make_unique<coupling>(sim_, cp, law_, flow::sub_cycled{.n_mech = p_.mech_steps});
     const auto& net = flow_->network();
     if (net.wellbore() == flow::no_index)
@@ -266,6 +295,7 @@ class hydraulic_fracture {
     last_vw_ = net.volume(net.wellbore());
     relaxed_.assign(net.num_domains(), 0.0);
     filled_.assign(net.num_domains(), 0.0);
+    void_.assign(net.num_domains(), 0.0);
     if (p_.dry_pores)
       for (std::size_t d = 0; d < net.num_domains(); ++d)
         if (d != net.wellbore()) flow_->state().fixed[d] = 1;  // dry: a P = 0 sink until filled
@@ -329,20 +359,35 @@ class hydraulic_fracture {
       } while (ufr > p_.ufr_tolerance && m + p_.mech_steps <= p_.max_mech_steps);
       const std::size_t cracks_before = rec.cracks;
       const double p_old = cf.state().pressure[wb];
-      if (p_.zero_pressure_rule && !p_.dry_pores) {  // file comment: a pore at P = 0 holds a void
-        cf.prepare();
+      const bool rule = p_.zero_pressure_rule && !p_.dry_pores;
+      if (rule || p_.cavitation_void) {
+        cf.prepare();   // this configuration's volumes (flow_step reuses them)
         auto& st = cf.state();
-        for (std::size_t d = 0; d < net.num_domains(); ++d)
-          if (d != wb && !st.fixed[d] && !(st.pressure[d] > 0)) st.last_volume[d] = net.volume(d);
+        for (std::size_t d = 0; d < net.num_domains(); ++d) {
+          if (st.fixed[d]) continue;
+          if (void_[d] > 0) st.last_volume[d] -= void_[d];  // file comment: the void is refilled first
+          else if (rule && d != wb && !(st.pressure[d] > 0)) st.last_volume[d] = net.volume(d);  // zero-pressure rule
+        }
       }
+      const double lv_old = cf.state().last_volume[wb], void_old = void_[wb];
       cf.flow_step(dt);
+      if (p_.cavitation_void) {
+        const auto fl = cf.solver().floor_added();
+        const auto& st = cf.state();
+        for (std::size_t d = 0; d < void_.size(); ++d) void_[d] = st.fixed[d] ? 0.0 : fl[d];
+      }
       if (p_.dry_pores) fill_dry_domains(dt);
       write_relaxed_forces();
       const double p_new = cf.state().pressure[wb];
-      // ledger of the wellbore (issue 6 item 8: injected = storage + flow into the specimen)
+      // ledger of the wellbore (issue 6 item 8: injected + void = storage + flow into the
+      // specimen); dV_w as the solver booked it (last_volume moves by it; a |dV|/V cap may
+      // carry part of it), the void from the solver's floor (file comment)
       const double vw = net.volume(wb);
       rec.injected += q_src * dt;
-      rec.wellbore_storage += vw * (p_new - p_old) / cf.effective_bulk_modulus() + (vw - last_vw_);
+      rec.wellbore_storage +=
+          vw * (p_new - p_old) / cf.effective_bulk_modulus() + (cf.state().last_volume[wb] - lv_old - void_old);
+      if (p_.cavitation_void) rec.wellbore_void = void_[wb];
+      else rec.wellbore_void += cf.solver().floor_added()[wb];   // the plain floor creates it
       last_vw_ = vw;
       double qout = 0;
       for (std::size_t k : wb_pipes_) qout += (net.pipes()[k].a == wb ? 1.0 : -1.0) * cf.state().flow_rate[k];
@@ -399,7 +444,7 @@ class hydraulic_fracture {
   // ---- checkpoint / restart (file comment) ------------------------------------------------
 
   /// Version of the "hf.*" sections; bump it when their layout or meaning changes.
-  static constexpr std::uint32_t checkpoint_version = 1;
+  static constexpr std::uint32_t checkpoint_version = 2;  // 2: hf_record::wellbore_void, "hf.void"
 
   /// \brief Writes the whole run (sim, flow, "hf.*") and the caller's sections
   /// (`extra(io::archive_writer&)`, names not starting with "sim.", "flow." or "hf.") to `path`
@@ -480,6 +525,7 @@ class hydraulic_fracture {
     num("tension_multiplier", p_.tension_multiplier);
     num("dry_pores", p_.dry_pores);
     num("zero_pressure_rule", p_.zero_pressure_rule);
+    num("cavitation_void", p_.cavitation_void);
     num("mech_steps", double(p_.mech_steps));
     num("max_mech_steps", double(p_.max_mech_steps));
     num("ufr_tolerance", p_.ufr_tolerance);
@@ -488,6 +534,7 @@ class hydraulic_fracture {
     num("pressure_step", p_.pressure_step);
     num("max_volume_change", p_.max_volume_change);
     num("limit_volume_change", p_.limit_volume_change);
+    num("volume_change_cap", p_.volume_change_cap);
     num("max_dt_growth", p_.max_dt_growth);
     num("min_flow_fraction", p_.min_flow_fraction);
     num("boundary_margin", p_.boundary_margin);
@@ -583,6 +630,7 @@ class hydraulic_fracture {
     w.put("hf.records", records_);
     w.put("hf.relaxed", relaxed_);
     w.put("hf.filled", filled_);
+    w.put("hf.void", void_);
     w.put_scalar("hf.wet", std::uint64_t(wet_));
     w.put("hf.force", force_);
     w.put("hf.geometry", std::vector<double>{centre_.x, centre_.y, r_w_, r_max_, notch_angle_, notch_length_, last_vw_,
@@ -621,6 +669,7 @@ class hydraulic_fracture {
     records_ = r.get<hf_record>("hf.records");
     relaxed_ = r.get<double>("hf.relaxed");
     filled_ = r.get<double>("hf.filled");
+    void_ = r.get<double>("hf.void");
     wet_ = std::size_t(r.get_scalar<std::uint64_t>("hf.wet"));
     force_ = r.get<vec<dim2, double>>("hf.force");
     const auto geo = r.get<double>("hf.geometry");
@@ -632,7 +681,7 @@ class hydraulic_fracture {
     cursor_.box0 = r.get_scalar<specimen::vessel_box>("hf.cursor.box");
     const auto& net = flow_->network();
     if (inst.size() != 2 || geo.size() != 9 || cn.size() != 3 || cv.size() != 2 ||
-        relaxed_.size() != net.num_domains() || filled_.size() != net.num_domains() ||
+        relaxed_.size() != net.num_domains() || filled_.size() != net.num_domains() || void_.size() != net.num_domains() ||
         force_.size() != net.num_discs() || cursor_.vol_old.size() != (cn[1] ? net.num_domains() : 0))
       refuse(r, "hf sections have inconsistent lengths");
     for (auto k : wb_pipes_)
@@ -679,7 +728,10 @@ class hydraulic_fracture {
   // P_r += omega (P - P_r), then the MODEL.md §8.6 edge-form forces of P_r replace the last ones.
   void write_relaxed_forces() {
     const auto& st = flow_->state();
-    for (std::size_t d = 0; d < relaxed_.size(); ++d) relaxed_[d] += p_.force_relaxation * (st.pressure[d] - relaxed_[d]);
+    for (std::size_t d = 0; d < relaxed_.size(); ++d) {
+      relaxed_[d] += p_.force_relaxation * (st.pressure[d] - relaxed_[d]);
+      if (void_[d] > 0) relaxed_[d] = 0;   // a cavitated domain has no pressure to lag (file comment)
+    }
     std::fill(scratch_.begin(), scratch_.end(), vec<dim2, double>::Zero());
     flow::add_pressure_forces<double>(flow_->network(), std::span<const vec<dim2, double>>(sim_.particles.position),
                                       std::span<const double>(sim_.particles.radius), std::span<const double>(relaxed_),
@@ -733,6 +785,7 @@ class hydraulic_fracture {
   std::vector<std::size_t> wb_pipes_;
   std::vector<hf_record> records_;
   std::vector<double> relaxed_, filled_;
+  std::vector<double> void_;   ///< cavitation void per domain [m^3] (file comment)
   std::size_t wet_ = 0;
   std::vector<vec<dim2, double>> force_, scratch_;
   analysis::point2 centre_{};

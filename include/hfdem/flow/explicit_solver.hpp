@@ -12,7 +12,8 @@
 /// change dV spread evenly (`sub_cycle = true`, default), or refused with simulation_error
 /// (`sub_cycle = false`). Fixed-pressure domains are not updated (their pressure is "reset").
 /// The optional floor P >= 0 (fluid_params::pressure_floor) is applied after each sub-step and
-/// the fluid volume it creates is booked in mass_ledger::floor_added.
+/// the fluid volume it creates is booked in mass_ledger::floor_added; floor_added() gives the
+/// same volume per domain for the last step() (e.g. the cavitation void of one domain).
 #pragma once
 #include <hfdem/core/error.hpp>
 #include <hfdem/core/scalar.hpp>
@@ -82,6 +83,7 @@ class explicit_solver {
     const auto V = net.volumes();
     const S kf = st.fluid.bulk_modulus;
     auto& L = st.ledger;
+    floor_.assign(nd, S(0));
     for (std::size_t s = 0; s < n; ++s) {
       // all pipe flows from the old pressures (Jacobi)
       detail::account_pipe_flows<S>(net, st, st.pressure, h, q_, qv_);
@@ -99,6 +101,7 @@ class explicit_solver {
         L.volume_change += dv;
         if (st.fluid.pressure_floor && p_new < S(0)) {         // MODEL.md §8.4 floor P >= 0
           L.floor_added += -p_new * V[d] / kf;
+          floor_[d] += -p_new * V[d] / kf;
           p_new = S(0);
         }
         L.compressed += V[d] * (p_new - p_old) / kf;
@@ -111,9 +114,13 @@ class explicit_solver {
     return n;
   }
 
+  /// Fluid volume the P >= 0 floor added to each domain in the last step() [m^3] (its share of
+  /// mass_ledger::floor_added; empty before the first step).
+  std::span<const S> floor_added() const { return floor_; }
+
  private:
   params p_;
-  std::vector<S> q_, qv_;
+  std::vector<S> q_, qv_, floor_;
 };
 
 }  // namespace hfdem::flow

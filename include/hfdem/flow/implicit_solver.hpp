@@ -15,6 +15,8 @@
 /// 0. This is not a complementarity solution: it breaks exact mass balance, and the volume it
 /// creates, sum V (0 - P) / K_f, is booked in mass_ledger::floor_added. Pipe flows and the
 /// ledger use the unclipped solution, so the ledger balances to solver precision.
+/// floor_added() gives the clipped volume per domain for the last step (e.g. the cavitation
+/// void of the wellbore, experiment/hydraulic_fracture.hpp).
 /// The only header of the library that includes <Eigen/Sparse>.
 #pragma once
 #include <hfdem/core/error.hpp>
@@ -102,6 +104,7 @@ class implicit_solver {
     qv_.assign(np_, S(0));
     detail::account_pipe_flows<S>(net, st, std::span<const S>(x_.data(), nd), dt, q_, qv_);
     auto& L = st.ledger;
+    floor_.assign(nd, S(0));
     for (std::size_t d = 0; d < nd; ++d) {
       if (st.fixed[d]) continue;
       const S p_old = st.pressure[d];
@@ -110,6 +113,7 @@ class implicit_solver {
       L.volume_change += V[d] - st.last_volume[d];
       if (st.fluid.pressure_floor && p_new < S(0)) {
         L.floor_added += -p_new * V[d] / kf;
+        floor_[d] = -p_new * V[d] / kf;
         p_new = S(0);
       }
       L.compressed += V[d] * (p_new - p_old) / kf;
@@ -119,6 +123,10 @@ class implicit_solver {
     detail::finish_rates<S>(net, st, qv_, dt);
     st.time += dt;
   }
+
+  /// Fluid volume the P >= 0 floor added to each domain in the last step() [m^3] (its share of
+  /// mass_ledger::floor_added; empty before the first step).
+  std::span<const S> floor_added() const { return floor_; }
 
  private:
   // Pattern: every diagonal, and (max(a,b), min(a,b)) for every internal pipe.
@@ -157,7 +165,7 @@ class implicit_solver {
   Eigen::SimplicialLDLT<matrix, Eigen::Lower> ldlt_;
   std::vector<std::size_t> diag_, off_;
   Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_;
-  std::vector<S> q_, qv_;
+  std::vector<S> q_, qv_, floor_;
 };
 
 }  // namespace hfdem::flow
