@@ -7,7 +7,21 @@
 //   calibrate --material mortar --tests tension,ucs,biaxial,brazilian --seeds 5 --out DIR
 //             [--params fitted.toml] [--size-factor f] [--rate r] [--increment de [--hold-ufr u]]
 //             [--threads n] [--plane-strain] [--checkpoint-every N] [--restart DIR/checkpoint.hfdem]
-//             [--stop-after-cycles N]
+//             [--stop-after-cycles N] [--crack-free-window]
+//   calibrate --fit --material mortar --out DIR  [--target-file targets.toml] [--params start.toml]
+//             [--max-evaluations 30] [--time-budget 3300] [--search-seeds 2] [--seeds 5]
+//             [--size-factor 0.5] [--rate 3e-7] [--tests ucs,biaxial] [--crack-free-window]
+//
+// --fit (issue 5 item 5, experiment/calibration_fit.hpp): searches the micro-parameters (emod
+// with pb_emod tied, kratio with pb_kratio tied, pb_coh, pb_fa, fric; pb_ten when a tensile
+// target is given) on small evaluations (--search-seeds seeds, UCS + biaxial at 10 and 25 MPa)
+// until E, nu, UCS, cohesion, friction angle (and tensile strength if targeted) are within
+// tolerance, then confirms with --seeds seeds, UCS + biaxial at 10/15/20/25 MPa (+ the --tests
+// given). Fit defaults: half size, 3e-7 per cycle. Writes DIR/fit_iterations.csv (every
+// evaluation, as it finishes), DIR/fitted.toml (accepted by --params), and the suite outputs of
+// the confirmation (summary.json with fitted_parameters and fit, curves/, pictures).
+// --crack-free-window: E and nu from the UCS curve below its first crack (window 20-60 % of the
+// peak cut at the crack-free fraction; analysis::elastic_fit_params::end_before_first_crack).
 //
 // --checkpoint-every N: DIR/checkpoint.hfdem lists the generated specimens (each kept in
 // checkpoint.hfdem.seed<k>) and the finished tests with their results; a running test saves
@@ -20,6 +34,7 @@
 #include <CLI/CLI.hpp>
 
 #include <hfdem/experiment/calibration.hpp>
+#include <hfdem/experiment/calibration_fit.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/json.hpp>
@@ -30,6 +45,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,7 +89,10 @@ int main(int argc, char** argv) {
   std::string target_file;
   unsigned seeds = 5, threads = 2;
   double size_factor = 1.0, rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
-  bool plane_strain = false, quiet = false, fit = false;
+  bool plane_strain = false, quiet = false, fit = false, crack_free = false;
+  std::size_t max_evaluations = 30;
+  unsigned search_seeds = 2;
+  double time_budget = 3300;
   std::string every, restart;
   std::uint64_t stop_after = 0;
   app.add_option("--material", material, "lean_shale, rich_shale, sandstone1, sandstone2 or mortar");
@@ -88,22 +109,36 @@ int main(int argc, char** argv) {
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
   app.add_option("--threads", threads, "worker threads (seeds and tests in parallel)");
   app.add_flag("--plane-strain", plane_strain, "report E and nu under plane strain (default: plane stress)");
-  app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (not available yet)");
+  auto* fit_flag = app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (experiment/calibration_fit.hpp)");
+  app.add_option("--max-evaluations", max_evaluations, "--fit: search evaluations before the confirmation (default 30)");
+  app.add_option("--time-budget", time_budget, "--fit: wall seconds for the whole fit (default 3300)");
+  app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)");
+  app.add_flag("--crack-free-window", crack_free, "E and nu from the UCS curve below its first crack");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_option("--checkpoint-every", every, "checkpoint a running test every N loading cycles (DIR/checkpoint.hfdem*)");
   app.add_option("--restart", restart, "continue the suite saved in this checkpoint (same options)");
   app.add_option("--stop-after-cycles", stop_after,
                  "exit at once (status 3, as if killed) after loading cycle N of a test (restart tests)");
   CLI11_PARSE(app, argc, argv);
+  (void)fit_flag;
+  const bool size_given = app.count("--size-factor") > 0, rate_given = app.count("--rate") > 0,
+             tests_given = app.count("--tests") > 0, material_given = app.count("--material") > 0;
 
   try {
     specimen::material mat = params_file.empty() ? specimen::material_by_name(material)
                                                  : experiment::material_from(experiment::read_toml_subset(params_file));
     experiment::calibration_targets targets = experiment::targets_of(mat);
-    if (!target_file.empty()) targets = experiment::targets_from(experiment::read_toml_subset(target_file));
-    if (fit)
-      throw invalid_parameter("hfdem: parameter '--fit' is not implemented in this version of calibrate "
-                              "(issue 5 item 5); run the suite without it");
+    if (!target_file.empty()) {
+      targets = experiment::targets_from(experiment::read_toml_subset(target_file));
+      // the target file names the base rock: it is the start unless --params or --material say otherwise
+      if (fit && params_file.empty() && !material_given) mat = specimen::material_by_name(targets.material);
+    }
+    if (fit && (!every.empty() || !restart.empty() || stop_after > 0))
+      throw invalid_parameter("hfdem: parameter '--fit' cannot be combined with --checkpoint-every, --restart or "
+                              "--stop-after-cycles (a fit is a sequence of short suites)");
+    if (fit && !tests_given) tests = "ucs,biaxial";  // the confirmation; the fitted properties add what they need
+    if (fit && !size_given) size_factor = 0.5;
+    if (fit && !rate_given) rate = 3e-7;
     experiment::calibration_params p;
     p.tension = p.ucs = p.biaxial = p.brazilian = false;
     std::stringstream ss(tests);
@@ -125,6 +160,7 @@ int main(int argc, char** argv) {
     if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
     if (plane_strain) p.fit.convention = analysis::plane_convention::plane_strain;
+    p.fit.end_before_first_crack = crack_free;
     std::filesystem::create_directories(out + "/curves");
 
     // checkpoints: every option that changes the results must match on restart (not --threads)
@@ -158,9 +194,56 @@ int main(int argc, char** argv) {
         };
     }
 
-    const auto res = experiment::run_calibration(mat, p, [&](std::size_t done, std::size_t total, const std::string& w) {
-      if (!quiet) std::fprintf(stderr, "calibrate %s: [%zu/%zu] %s\n", std::string(mat.name).c_str(), done, total, w.c_str());
-    }, ck);
+    experiment::calibration_result res;
+    std::optional<experiment::fit_result> fitted;
+    experiment::fit_params fp;
+    if (!fit) {
+      res = experiment::run_calibration(mat, p, [&](std::size_t done, std::size_t total, const std::string& w) {
+        if (!quiet) std::fprintf(stderr, "calibrate %s: [%zu/%zu] %s\n", std::string(mat.name).c_str(), done, total, w.c_str());
+      }, ck);
+      if (crack_free) experiment::refit_elastic(res, p);
+    } else {
+      // Confirmation: the suite options (seeds, size, rate, tests) with the four SPEC confinements;
+      // search: the same with --search-seeds seeds and UCS + biaxial at 10 and 25 MPa.
+      fp.targets = targets;
+      fp.max_evaluations = max_evaluations;
+      fp.time_budget = time_budget;
+      fp.confirm = p;
+      fp.search = p;
+      fp.search.tension = fp.search.brazilian = false;
+      fp.search.ucs = fp.search.biaxial = true;
+      fp.search.confinements = experiment::default_fit_search_settings().confinements;
+      if (search_seeds < 1) throw_invalid("--search-seeds", search_seeds, "[1, inf)");
+      fp.search.seeds.clear();
+      for (unsigned s = 1; s <= search_seeds; ++s) fp.search.seeds.push_back(s);
+      fp.confirm.ucs = fp.confirm.biaxial = true;
+      experiment::fit_log log(out + "/fit_iterations.csv");
+      fitted = experiment::fit_by_simulation(mat, fp, [&](const experiment::fit_iteration& it) {
+        log.write(it);
+        if (quiet) return;
+        const auto& m = it.micro;
+        const auto& f = it.figures;
+        std::fprintf(stderr,
+                     "calibrate --fit %s: #%zu %-11s emod %.4g kratio %.4g pb_coh %.4g pb_fa %.2f fric %.3f pb_ten %.4g"
+                     " -> E %.2f GPa nu %.3f UCS %.1f T %.2f c %.2f MPa phi %.1f; objective %.3g%s (%.0f s, %.0f s total)\n",
+                     std::string(m.name).c_str(), it.index, std::string(experiment::phase_name(it.phase)).c_str(), m.emod,
+                     m.kratio, m.pb_coh, m.pb_fa, m.fric, m.pb_ten, f[0] / 1e9, f[1], f[2] / 1e6, f[3] / 1e6, f[5] / 1e6,
+                     f[6], it.objective, it.within ? " within" : "", it.wall_time, it.elapsed);
+      });
+      log.close();
+      res = fitted->confirmation;
+      mat = fitted->fitted;
+      p = fp.confirm;
+      p.tension = p.tension || fitted->fitted_property[std::size_t(experiment::fit_property::tensile)];
+      p.brazilian = p.brazilian || fitted->fitted_property[std::size_t(experiment::fit_property::brazilian)];
+      std::ostringstream note;
+      note << "fitted by calibrate --fit (experiment/calibration_fit.hpp) to the targets of " << targets.material
+           << "; confirmed on " << p.seeds.size() << " seeds, size factor " << p.size_factor << ", rate "
+           << p.loading.strain_rate << " per cycle: " << (fitted->accepted ? "accepted" : "NOT accepted") << "\n"
+           << "confirmed E " << res.young.mean / 1e9 << " GPa, nu " << res.poisson.mean << ", UCS " << res.ucs.mean / 1e6
+           << " MPa, c " << res.cohesion.mean / 1e6 << " MPa, phi " << res.friction_angle.mean << " deg";
+      std::ofstream(out + "/fitted.toml") << experiment::material_toml(mat, note.str());
+    }
 
     // CSV curves.
     std::vector<std::string> ucs_csv, tension_csv, brazilian_csv, biaxial_csv, ucs_lab, biax_lab;
@@ -262,6 +345,69 @@ int main(int argc, char** argv) {
     set["fit_window"] = io::json_value::array({p.fit.lower_fraction, p.fit.upper_fraction});
     j["settings"] = set;
     j["wall_time_s"] = res.wall_time;
+    if (fitted) {
+      const auto& f = *fitted;
+      io::json_value fpj = io::json_value::object();
+      fpj["density"] = mat.density;
+      fpj["emod"] = mat.emod;
+      fpj["fric"] = mat.fric;
+      fpj["kratio"] = mat.kratio;
+      fpj["pb_rmul"] = mat.pb_rmul;
+      fpj["pb_emod"] = mat.pb_emod;
+      fpj["pb_ten"] = mat.pb_ten;
+      fpj["pb_ten_sd"] = mat.pb_ten_sd;
+      fpj["pb_mcf"] = mat.pb_mcf;
+      fpj["pb_coh"] = mat.pb_coh;
+      fpj["pb_coh_sd"] = mat.pb_coh_sd;
+      fpj["pb_fa"] = mat.pb_fa;
+      fpj["pb_kratio"] = mat.pb_kratio;
+      j["fitted_parameters"] = fpj;
+      // the targets the fit used (a --target-file replaces the SPEC row)
+      const experiment::fit_vector tv = experiment::target_vector(targets), tol = fp.tolerance.vector();
+      static constexpr const char* keys[] = {"E_GPa", "nu", "UCS_MPa", "tensile_MPa", "brazilian_MPa", "cohesion_MPa",
+                                             "friction_deg"};
+      static constexpr double scales[] = {1e9, 1, 1e6, 1e6, 1e6, 1e6, 1};
+      io::json_value tgf = io::json_value::object(), props = io::json_value::object();
+      for (std::size_t k = 0; k < experiment::fit_property_count; ++k) {
+        io::json_value t = io::json_value::object();
+        t["value"] = tv[k] / scales[k];
+        t["spread"] = std::numeric_limits<double>::quiet_NaN();
+        tgf[keys[k]] = t;
+        io::json_value q = io::json_value::object();
+        q["target"] = tv[k] / scales[k];
+        q["confirmed"] = f.figures[k] / scales[k];
+        q["error"] = f.errors[k];
+        q["tolerance"] = tol[k];
+        q["error_kind"] = std::string(k == 1 ? "absolute" : "relative");
+        q["fitted"] = f.fitted_property[k];
+        q["accepted"] = f.accepted_property[k];
+        props[keys[k]] = q;
+      }
+      j["targets"] = tgf;
+      io::json_value fj = io::json_value::object();
+      fj["accepted"] = f.accepted;
+      fj["properties"] = props;
+      fj["stop_reason"] = f.stop_reason;
+      fj["search_evaluations"] = double(f.search_evaluations);
+      fj["confirmations"] = double(f.confirmations);
+      fj["wall_time_s"] = f.wall_time;
+      io::json_value ss = io::json_value::object();
+      ss["seeds"] = double(fp.search.seeds.size());
+      ss["size_factor"] = fp.search.size_factor;
+      ss["confinements_MPa"] = io::json_value::array();
+      for (double c : fp.search.confinements) ss["confinements_MPa"].push_back(c / 1e6);
+      ss["strain_rate_per_cycle"] = fp.search.loading.strain_rate;
+      fj["search_settings"] = ss;
+      io::json_value cs = io::json_value::object();
+      cs["seeds"] = double(p.seeds.size());
+      cs["size_factor"] = p.size_factor;
+      cs["confinements_MPa"] = io::json_value::array();
+      for (double c : p.confinements) cs["confinements_MPa"].push_back(c / 1e6);
+      cs["tests"] = tests;
+      fj["confirm_settings"] = cs;
+      fj["crack_free_window"] = crack_free;
+      j["fit"] = fj;
+    }
     io::write_json_atomic(out + "/summary.json", j);
 
     // Pictures.
@@ -290,6 +436,11 @@ int main(int argc, char** argv) {
                 res.poisson.sd, res.ucs.mean / 1e6, res.ucs.sd / 1e6, res.tensile.mean / 1e6, res.tensile.sd / 1e6,
                 res.brazilian.mean / 1e6, res.brazilian.sd / 1e6, res.cohesion.mean / 1e6, res.cohesion.sd / 1e6,
                 res.friction_angle.mean, res.friction_angle.sd, res.wall_time);
+    if (fitted)
+      std::printf("%s fit: %s after %zu search evaluations and %zu confirmation(s) (%s); %.0f s; fitted.toml in %s\n",
+                  std::string(mat.name).c_str(), fitted->accepted ? "ACCEPTED" : "NOT accepted",
+                  fitted->search_evaluations, fitted->confirmations, fitted->stop_reason.c_str(), fitted->wall_time,
+                  out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "calibrate: %s\n", e.what());
     return 1;

@@ -57,6 +57,10 @@ struct elastic_fit_params {
   double lower_fraction = 0.2;   ///< lo, 0 < lo < hi
   double upper_fraction = 0.6;   ///< hi, lo < hi < 1
   plane_convention convention = plane_convention::plane_stress;
+  /// Only for the elastic_moduli overload that takes crack counts (the others ignore it): end
+  /// the window below the first crack, upper = min(upper_fraction, sigma at the first crack /
+  /// peak), lower = min(lower_fraction, upper / 2). Default false (the 20-60 % window as is).
+  bool end_before_first_crack = false;
   void validate() const {
     require_open("lower_fraction", lower_fraction, 0.0, 1.0);
     require_open("upper_fraction", upper_fraction, 0.0, 1.0);
@@ -124,6 +128,39 @@ inline elastic_fit elastic_moduli(std::span<const double> axial_strain,
   out.peak_index = pk.index;
   out.points = static_cast<std::size_t>(e.n);
   return out;
+}
+
+/// \brief End of the crack-free branch as a fraction of the peak axial stress: the largest
+/// stress of the samples before the first one whose crack count is > 0, over the peak (1 when
+/// no crack before the peak; 0 when the first sample has cracks).
+inline double crack_free_fraction(std::span<const double> axial_stress, std::span<const double> cracks) {
+  detail::require_series("axial_stress", axial_stress, 1);
+  detail::require_same_size("cracks", cracks, axial_stress.size());
+  const peak_value pk = peak_stress(axial_stress);
+  if (!(pk.value > 0)) throw_invalid("peak axial_stress", pk.value, "(0, inf)");
+  double top = 0;
+  for (std::size_t i = 0; i <= pk.index; ++i) {
+    if (cracks[i] > 0) return top / pk.value;
+    top = std::max(top, axial_stress[i]);
+  }
+  return 1.0;
+}
+
+/// \brief elastic_moduli with the crack counts of the record (cracks[i] = bonds broken up to
+/// sample i): with `params.end_before_first_crack` the window ends below the first crack (see
+/// elastic_fit_params), so the slopes are those of the crack-free branch; otherwise as above.
+inline elastic_fit elastic_moduli(std::span<const double> axial_strain, std::span<const double> lateral_strain,
+                                  std::span<const double> axial_stress, std::span<const double> cracks,
+                                  const elastic_fit_params& params) {
+  params.validate();
+  if (!params.end_before_first_crack) return elastic_moduli(axial_strain, lateral_strain, axial_stress, params);
+  elastic_fit_params q = params;
+  q.end_before_first_crack = false;
+  const double f = crack_free_fraction(axial_stress, cracks);
+  q.upper_fraction = std::min(params.upper_fraction, f);
+  q.lower_fraction = std::min(params.lower_fraction, 0.5 * q.upper_fraction);
+  if (!(q.upper_fraction > 0)) throw_invalid("cracks (crack-free fraction of the peak)", f, "(0, 1]");
+  return elastic_moduli(axial_strain, lateral_strain, axial_stress, q);
 }
 
 /// Result of fit_mohr_coulomb: sigma_1 = C0 + q sigma_3.

@@ -16,6 +16,7 @@
 #include <hfdem/core/error.hpp>
 #include <hfdem/specimen/materials.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -212,16 +213,24 @@ inline specimen::material material_from(const toml_subset& d) {
   return m;
 }
 
-/// material.toml text of a material's micro-parameters (readable by material_from).
-inline std::string material_toml(const specimen::material& m) {
+/// material.toml text of a material's micro-parameters (readable by material_from), numbers in
+/// shortest round-trip form (read back bit-identical); `comment` (may be several lines) is
+/// written as `#` lines after the first line (e.g. how a fitted.toml was fitted).
+inline std::string material_toml(const specimen::material& m, std::string_view comment = {}) {
   std::ostringstream os;
-  os.precision(10);
+  auto num = [](double v) { return hfdem::detail::format_value(v); };
   os << "# hfdem micro-parameters (PFC names, SI units: Pa, kg/m^3, deg)\n";
+  for (std::size_t pos = 0; pos < comment.size();) {
+    const std::size_t eol = std::min(comment.find('\n', pos), comment.size());
+    os << "# " << comment.substr(pos, eol - pos) << "\n";
+    pos = eol + 1;
+  }
   os << "material = \"" << m.name << "\"\n\n[micro]\n";
-  os << "density = " << m.density << "\nemod = " << m.emod << "\nfric = " << m.fric << "\nkratio = " << m.kratio
-     << "\npb_rmul = " << m.pb_rmul << "\npb_emod = " << m.pb_emod << "\npb_ten = " << m.pb_ten
-     << "\npb_ten_sd = " << m.pb_ten_sd << "\npb_mcf = " << m.pb_mcf << "\npb_coh = " << m.pb_coh
-     << "\npb_coh_sd = " << m.pb_coh_sd << "\npb_fa = " << m.pb_fa << "\npb_kratio = " << m.pb_kratio << "\n";
+  os << "density = " << num(m.density) << "\nemod = " << num(m.emod) << "\nfric = " << num(m.fric)
+     << "\nkratio = " << num(m.kratio) << "\npb_rmul = " << num(m.pb_rmul) << "\npb_emod = " << num(m.pb_emod)
+     << "\npb_ten = " << num(m.pb_ten) << "\npb_ten_sd = " << num(m.pb_ten_sd) << "\npb_mcf = " << num(m.pb_mcf)
+     << "\npb_coh = " << num(m.pb_coh) << "\npb_coh_sd = " << num(m.pb_coh_sd) << "\npb_fa = " << num(m.pb_fa)
+     << "\npb_kratio = " << num(m.pb_kratio) << "\n";
   return os.str();
 }
 

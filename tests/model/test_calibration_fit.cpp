@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: MIT
+// Automatic calibration driver (experiment/calibration_fit.hpp) on a synthetic surrogate whose
+// macro-properties are known smooth functions of the micro-parameters, with sensitivities that
+// differ from the driver's prior: it must reach targets made by the surrogate from hidden
+// micro-parameters within tolerance in a bounded number of evaluations; a bias of the
+// confirmation settings must be corrected; the iteration CSV and fitted.toml must hold what was
+// evaluated; bad settings name the parameter. One real fit on a tiny specimen (E only) checks
+// that E follows emod as the first guess assumes.
+#include <doctest/doctest.h>
+#include "support/invalid_input.hpp"
+
+#include <hfdem/experiment/calibration_fit.hpp>
+#include <hfdem/io/csv.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+using namespace hfdem;
+using namespace hfdem::experiment;
+
+namespace {
+
+using test::message_of;
+
+/// Surrogate macro-properties [Pa; -; deg] of a material (no simulation): E ~ emod^0.9 with
+/// stiffness-ratio and bond-modulus terms, nu from the stiffness ratio, strengths from the
+/// bond cohesion and friction angle, phi from pb_fa and fric, tension capped by pb_ten.
+struct surrogate {
+  double ucs_bias = 1, young_bias = 1;  ///< factors applied when the settings have 5 seeds
+  mutable std::size_t calls = 0, confirm_calls = 0;
+  calibration_result operator()(const specimen::material& m, const calibration_params& p) const {
+    ++calls;
+    const bool conf = p.seeds.size() == 5;
+    if (conf) ++confirm_calls;
+    const double t = std::tan(m.pb_fa * 3.14159265358979323846 / 180);
+    calibration_result r;
+    r.young.mean = 1.3 * 18e9 * std::pow(m.emod / 18e9, 0.9) * std::pow(m.kratio, -0.15) *
+                   std::pow(m.pb_emod / m.emod, 0.2) * (conf ? young_bias : 1.0);
+    r.poisson.mean = 0.05 + 0.12 * std::log(1 + 2 * m.kratio);
+    r.ucs.mean = 1.5 * m.pb_coh * std::pow(t, -0.15) * (1 + 0.04 * m.fric) * (conf ? ucs_bias : 1.0);
+    r.cohesion.mean = 0.4 * m.pb_coh * std::pow(t, -0.6) * std::exp(-0.1 * m.fric);
+    r.friction_angle.mean = 33 + 9 * std::log(t) + 4 * m.fric;
+    const double cap = 0.5 * m.pb_coh / t;
+    r.tensile.mean = 1.0 / (1.0 / m.pb_ten + 1.0 / cap);
+    r.brazilian.mean = 0.7 * r.tensile.mean;
+    return r;
+  }
+};
+
+/// Targets that the surrogate meets exactly at hidden micro-parameters near mortar's.
+calibration_targets hidden_targets(bool with_tensile) {
+  auto m = specimen::material_by_name("mortar");
+  m.emod = 26e9;
+  m.pb_emod = 26e9;
+  m.kratio = m.pb_kratio = 0.6;
+  m.pb_coh = 70e6;
+  m.pb_fa = 72;
+  m.fric = 0.4;
+  m.pb_ten = 20e6;
+  const auto r = surrogate{}(m, default_fit_search_settings());
+  calibration_targets t;
+  t.material = "mortar";
+  t.young = r.young.mean;
+  t.poisson = r.poisson.mean;
+  t.ucs = r.ucs.mean;
+  t.cohesion = r.cohesion.mean;
+  t.friction_angle = r.friction_angle.mean;
+  if (with_tensile) t.tensile = r.tensile.mean;
+  return t;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("hfdem_fit_" + name)).string();
+}
+
+}  // namespace
+
+TEST_CASE("calibration fit: a surrogate rock is fitted within tolerance in a bounded number of evaluations") {
+  const auto& mortar = specimen::material_by_name("mortar");
+  fit_params p;
+  p.targets = hidden_targets(false);
+  surrogate s;
+  std::vector<fit_iteration> seen;
+  const auto r = fit_material(mortar, p, s, [&](const fit_iteration& it) { seen.push_back(it); });
+  MESSAGE("surrogate fit: " << r.search_evaluations << " search evaluations, " << r.confirmations
+                            << " confirmations, stop: " << r.stop_reason);
+  CHECK(r.accepted);
+  CHECK(r.search_evaluations <= 15);
+  CHECK(r.confirmations == 1);
+  CHECK(s.calls == r.search_evaluations + r.confirmations);
+  // every fitted property within its tolerance, by an independent check of the confirmed figures
+  CHECK(std::abs(r.figures[0] / p.targets.young - 1) <= 0.05);
+  CHECK(std::abs(r.figures[1] - p.targets.poisson) <= 0.03);
+  CHECK(std::abs(r.figures[2] / p.targets.ucs - 1) <= 0.10);
+  CHECK(std::abs(r.figures[5] / p.targets.cohesion - 1) <= 0.15);
+  CHECK(std::abs(r.figures[6] / p.targets.friction_angle - 1) <= 0.15);
+  CHECK(std::isnan(r.errors[3]));  // tensile: no target, not fitted
+  CHECK_FALSE(r.fitted_property[3]);
+  // the observer saw every evaluation, numbered in order, the confirmation last
+  REQUIRE(seen.size() == r.iterations.size());
+  REQUIRE(seen.size() == s.calls);
+  for (std::size_t i = 0; i < seen.size(); ++i) CHECK(seen[i].index == i);
+  CHECK(seen.front().phase == fit_iteration::start);
+  CHECK(seen.back().phase == fit_iteration::confirm);
+  CHECK(seen.back().micro.emod == r.fitted.emod);
+  // the start is the material as given; ties keep pb_emod = emod and pb_kratio = kratio (mortar's ratios are 1)
+  CHECK(seen.front().micro.pb_coh == mortar.pb_coh);
+  CHECK(r.fitted.pb_emod == doctest::Approx(r.fitted.emod));
+  CHECK(r.fitted.pb_kratio == doctest::Approx(r.fitted.kratio));
+  // the first guess applies the E scaling: E/E_t after it is much closer to 1 than at the start
+  CHECK(seen[1].phase == fit_iteration::guess);
+  CHECK(std::abs(seen[1].errors[0]) < 0.5 * std::abs(seen[0].errors[0]));
+}
+
+TEST_CASE("calibration fit: a tensile target frees pb_ten and is met too") {
+  fit_params p;
+  p.targets = hidden_targets(true);
+  surrogate s;
+  const auto r = fit_material(specimen::material_by_name("mortar"), p, s);
+  CHECK(r.fitted_property[3]);
+  CHECK(r.accepted);
+  CHECK(std::abs(r.figures[3] / p.targets.tensile - 1) <= 0.15);
+  CHECK(r.fitted.pb_ten != specimen::material_by_name("mortar").pb_ten);  // moved from 1000 MPa
+  CHECK(r.search_evaluations < p.max_evaluations);  // converged before the cap
+}
+
+TEST_CASE("calibration fit: a bias of the confirmation settings is corrected by a second confirmation") {
+  fit_params p;
+  p.targets = hidden_targets(false);
+  surrogate s{.ucs_bias = 0.8, .young_bias = 1.08};  // 5-seed runs: UCS 20 % lower, E 8 % higher
+  const auto r = fit_material(specimen::material_by_name("mortar"), p, s);
+  MESSAGE("biased fit: " << r.search_evaluations << " search evaluations, " << r.confirmations << " confirmations");
+  CHECK(r.confirmations == 2);  // the first one cannot pass: the bias exceeds the tolerance
+  CHECK(r.accepted);
+  CHECK(std::abs(r.figures[2] / p.targets.ucs - 1) <= 0.10);
+  CHECK(std::abs(r.figures[0] / p.targets.young - 1) <= 0.05);
+  std::size_t corrections = 0;
+  for (const auto& it : r.iterations) corrections += it.phase == fit_iteration::correction;
+  CHECK(corrections >= 1);
+  CHECK(corrections <= p.correction_evaluations);
+  CHECK(s.confirm_calls == 2);
+}
+
+TEST_CASE("calibration fit: the evaluation cap ends the search and Nelder-Mead takes over when secants stall") {
+  fit_params p;
+  p.targets = hidden_targets(false);
+  p.max_evaluations = 6;
+  p.secant_evaluations = 3;  // start, guess, one secant step, then the simplex
+  p.tolerance.young = 1e-4;  // unreachable in 6 evaluations
+  p.max_confirmations = 1;   // no correction steps after the failed confirmation
+  surrogate s;
+  const auto r = fit_material(specimen::material_by_name("mortar"), p, s);
+  CHECK(r.search_evaluations == 6);
+  CHECK(r.stop_reason == "evaluation cap");
+  std::size_t nm = 0;
+  for (const auto& it : r.iterations) nm += it.phase == fit_iteration::nelder_mead;
+  CHECK(nm == 3);
+  // the confirmed point is the best search point: its objective is the smallest of the search
+  double best = 1e300;
+  for (const auto& it : r.iterations)
+    if (it.phase != fit_iteration::confirm) best = std::min(best, it.objective);
+  CHECK(r.iterations.back().objective == doctest::Approx(best));
+}
+
+TEST_CASE("calibration fit: fit_iterations.csv has one row per evaluation and fitted.toml reads back") {
+  fit_params p;
+  p.targets = hidden_targets(false);
+  surrogate s;
+  const std::string csv = temp_path("iterations.csv");
+  fit_result r;
+  {
+    fit_log log(csv);
+    r = fit_material(specimen::material_by_name("mortar"), p, s, [&](const fit_iteration& it) { log.write(it); });
+    log.close();
+  }
+  const auto t = io::read_csv(csv);
+  REQUIRE(t.rows() == r.iterations.size());
+  const auto& last = r.iterations.back();
+  CHECK(t.column("phase").back() == 5);
+  CHECK(t.column("iteration").back() == double(last.index));
+  CHECK(t.column("emod_Pa").back() == last.micro.emod);  // shortest round-trip numbers
+  CHECK(t.column("pb_fa_deg").back() == last.micro.pb_fa);
+  CHECK(t.column("E_GPa").back() == doctest::Approx(last.figures[0] / 1e9));
+  CHECK(t.column("err_UCS").back() == doctest::Approx(last.errors[2]));
+  CHECK(std::isnan(t.column("err_tensile").back()));
+  CHECK(t.column("within").back() == 1);
+  CHECK(t.column("objective").front() == doctest::Approx(r.iterations.front().objective));
+  std::filesystem::remove(csv);
+
+  const std::string toml = material_toml(r.fitted, "fit test\nsecond line");
+  CHECK(toml.find("# fit test\n# second line\n") != std::string::npos);
+  const auto back = material_from(parse_toml_subset(toml, "fitted.toml"));
+  CHECK(back.name == "mortar");
+  for (auto [a, b] : {std::pair{back.emod, r.fitted.emod}, {back.pb_emod, r.fitted.pb_emod},
+                      {back.kratio, r.fitted.kratio}, {back.pb_kratio, r.fitted.pb_kratio},
+                      {back.pb_coh, r.fitted.pb_coh}, {back.pb_fa, r.fitted.pb_fa}, {back.fric, r.fitted.fric},
+                      {back.pb_ten, r.fitted.pb_ten}})
+    CHECK(a == b);  // exact: shortest round-trip text
+}
+
+TEST_CASE("calibration fit: bad settings name the parameter") {
+  auto fit = [](fit_params p) {
+    return message_of([&] { (void)fit_material(specimen::material_by_name("mortar"), p, surrogate{}); });
+  };
+  fit_params ok;
+  ok.targets = hidden_targets(false);
+  {
+    auto p = ok;
+    p.search_fraction = 0;
+    CHECK(fit(p).find("search_fraction") != std::string::npos);
+  }
+  {
+    auto p = ok;
+    p.tolerance.ucs = -0.1;
+    CHECK(fit(p).find("tolerance.UCS") != std::string::npos);
+  }
+  {
+    auto p = ok;
+    p.targets.young = -1e9;
+    CHECK(fit(p).find("targets.E") != std::string::npos);
+  }
+  {
+    auto p = ok;
+    p.weights = {.young = 0, .poisson = 0, .ucs = 0, .tensile = 0, .brazilian = 0, .cohesion = 0, .friction_angle = 0};
+    CHECK(fit(p).find("fitted properties") != std::string::npos);
+  }
+  {
+    auto p = ok;
+    p.free = {.emod = false, .kratio = false, .pb_coh = false, .pb_fa = false, .fric = false, .pb_ten = false};
+    CHECK(fit(p).find("free") != std::string::npos);
+  }
+  {
+    auto p = ok;
+    p.max_confirmations = 0;
+    CHECK(fit(p).find("max_confirmations") != std::string::npos);
+  }
+  {
+    auto p = ok;
+    p.search.seeds.clear();
+    CHECK(fit(p).find("seeds") != std::string::npos);
+  }
+}
+
+TEST_CASE("calibration fit: a real tiny fit of E by emod reaches the target in two search evaluations") {
+  // ~230-disc mortar specimen (size 0.2), one seed, UCS only; the target is 1.3 x the start's E.
+  calibration_params tiny = default_fit_search_settings();
+  tiny.biaxial = false;
+  tiny.seeds = {1};
+  tiny.size_factor = 0.2;
+  tiny.threads = 1;
+  const auto& mortar = specimen::material_by_name("mortar");
+  const auto start = run_calibration(mortar, tiny);
+  REQUIRE(std::isfinite(start.young.mean));
+  fit_params p;
+  p.targets = targets_of(mortar);
+  p.targets.young = 1.3 * start.young.mean;
+  p.weights = {.young = 1, .poisson = 0, .ucs = 0, .tensile = 0, .brazilian = 0, .cohesion = 0, .friction_angle = 0};
+  p.free = {.emod = true, .kratio = false, .pb_coh = false, .pb_fa = false, .fric = false, .pb_ten = false};
+  p.search = p.confirm = tiny;
+  p.max_evaluations = 4;
+  const auto r = fit_by_simulation(mortar, p);
+  CHECK(r.accepted);
+  CHECK(r.search_evaluations == 2);  // start, then the scaling emod x E_t/E lands within 3 %
+  CHECK(r.fitted.emod == doctest::Approx(1.3 * mortar.emod).epsilon(0.03));
+  CHECK(r.fitted.pb_emod == doctest::Approx(r.fitted.emod));
+  CHECK(r.fitted.pb_coh == mortar.pb_coh);
+  CHECK(std::abs(r.errors[0]) <= 0.05);
+}
+
+TEST_CASE("calibration fit: refit_elastic applies the crack-free window to every seed's UCS record") {
+  // Two seeds with the same synthetic UCS record: elastic (E 10 GPa, nu 0.25) to 12 MPa, then
+  // cracking with d eps_2/d eps_1 = -1 up to the peak 30 MPa at eps_1 = 8.4e-3.
+  calibration_result r;
+  r.seeds.resize(2);
+  for (auto& s : r.seeds) {
+    uniaxial_result u;
+    for (int i = 0; i <= 940; ++i) {
+      const double e = 1e-5 * i, ec = 1.2e-3, D = 7.2e-3, d = std::max(0.0, e - ec);
+      test_sample x{.step = std::uint64_t(i), .axial_strain = e};
+      x.axial_stress = e <= ec ? 10e9 * e : 12e6 + 5e9 * d * (1 - d / (2 * D));
+      x.lateral_strain = e <= ec ? -0.25 * e : -0.25 * ec - d;
+      x.cracks_shear = e <= ec ? 0 : std::size_t(1 + 1e4 * d);
+      u.history.add(x);
+    }
+    u.peak_stress = u.history.peak_axial_stress();
+    s.ucs = u;
+  }
+  calibration_params p = default_fit_search_settings();
+  refit_elastic(r, p);  // default window 20-60 %: includes the cracking branch
+  CHECK(r.poisson.mean > 0.35);
+  CHECK(r.poisson.n == 2);
+  p.fit.end_before_first_crack = true;
+  refit_elastic(r, p);
+  CHECK(r.young.mean == doctest::Approx(10e9).epsilon(1e-9));
+  CHECK(r.poisson.mean == doctest::Approx(0.25).epsilon(1e-9));
+  CHECK(r.poisson.sd == doctest::Approx(0.0).scale(1));
+  CHECK(r.seeds[1].poisson == doctest::Approx(0.25).epsilon(1e-9));
+}
