@@ -30,6 +30,7 @@
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
@@ -168,7 +169,7 @@ flow::residual_closure::params read_aperture(const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
-  std::string sample = "mortar", out, resolution = "coarse", aperture_file, every, restart;
+  std::string sample = "mortar", out, resolution = "coarse", aperture_file, params_file, every, restart;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   std::uint64_t seed = 1, mech = 20, vtk_every = 25, stop_after = 0;
   double pstep = 0.1e6, ufr = 1e-2, omega = 0.25;  // 0.25: sandstone1.2 diverged with 0.5 (docs/validation.md)
@@ -179,6 +180,7 @@ int main(int argc, char** argv) {
   app.add_option("--resolution", resolution, "coarse (default) or spec (R_min 0.3 mm)");
   app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
   app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
+  app.add_option("--params", params_file, "micro-parameters (material.toml, e.g. calibrate --fit's fitted.toml; default: SPEC §2 row)");
   app.add_option("--fluid-bulk-modulus", kf, "K_f [Pa] (SPEC: 1e9)");
   app.add_option("--rate", rate, "injection rate [m^3/s] (SPEC: 1.6667e-9 = 0.1 cc/min)");
   app.add_option("--tensile-strength", tensile, "T for the classical criteria [Pa] (default: the material's)");
@@ -211,6 +213,7 @@ int main(int argc, char** argv) {
     p.cavitation_void = !no_void;
     p.volume_change_cap = vcap;
     if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
+    if (!params_file.empty()) p.micro = ex::material_from(ex::read_toml_subset(params_file));
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
     ex::hydraulic_fracture hf(p);
     fs::create_directories(out);
@@ -390,6 +393,7 @@ int main(int argc, char** argv) {
     j["half_closure_force_N"] = hf.aperture_law().matrix.half_closure_force;
     j["tension_multiplier"] = hf.aperture_law().matrix.tension_multiplier;
     j["aperture_source"] = aperture_file.empty() ? std::string("calibrated in place") : aperture_file;
+    j["micro_parameters_source"] = params_file.empty() ? std::string("SPEC §2 table") : params_file;
     if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / ex::millidarcy;
     j["target_permeability_md"] = p.sample.permeability_md;
     j["fluid_bulk_modulus_Pa"] = p.fluid_bulk_modulus;

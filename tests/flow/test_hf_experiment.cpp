@@ -157,6 +157,13 @@ TEST_CASE("hydraulic_fracture: bad scenarios throw invalid_parameter naming the 
     p.volume_change_cap = -0.1;
     CHECK_THROWS_WITH_AS(ex::hydraulic_fracture{p}, doctest::Contains("volume_change_cap"), hfdem::invalid_parameter);
   }
+  SUBCASE("micro-parameters of another material, or invalid ones") {
+    p.micro = hfdem::specimen::material_by_name("sandstone1");
+    CHECK_THROWS_WITH_AS(ex::hydraulic_fracture{p}, doctest::Contains("micro"), hfdem::invalid_parameter);
+    p.micro = hfdem::specimen::material_by_name("mortar");
+    p.micro->emod = -1;
+    CHECK_THROWS_WITH_AS(ex::hydraulic_fracture{p}, doctest::Contains("emod"), hfdem::invalid_parameter);
+  }
   SUBCASE("unknown sample") {
     CHECK_THROWS_WITH_AS(ex::hf_sample_by_name("granite"), doctest::Contains("sample"), hfdem::invalid_parameter);
   }

@@ -117,6 +117,9 @@ namespace hfdem::experiment {
 /// Every setting of one hydraulic-fracturing run. SI units.
 struct hf_params {
   hf_sample sample = hf_samples[4];   ///< geometry, stresses, notch, permeability (SPEC.md §4)
+  /// Micro-parameters replacing the SPEC §2 row of the sample's material (e.g. a calibrate
+  /// --fit fitted.toml read with material_from); its name must be the sample's material.
+  std::optional<specimen::material> micro{};
   double r_min = 0;                   ///< smallest radius [m]; 0 = coarse (hf_r_min), > 0 otherwise
   std::uint64_t seed = 1;             ///< packing seed
   /// Notch length beyond the wellbore wall in mean disc diameters [-], > 0 (issue: 1-2 diameters).
@@ -161,6 +164,10 @@ struct hf_params {
   double resolved_r_min() const { return r_min > 0 ? r_min : hf_r_min(hf_resolution::coarse, sample.side); }
 
   void validate() const {
+    if (micro && micro->name != sample.material)
+      throw invalid_parameter("hfdem: parameter 'micro' (micro-parameters of material '" + std::string(micro->name) +
+                              "') does not match the sample's material '" + std::string(sample.material) + "'");
+    if (micro) (void)specimen::contact_params(*micro);  // validates every micro-parameter
     require_positive("side", sample.side);
     require_positive("wellbore_diameter", sample.wellbore_diameter);
     if (!(sample.wellbore_diameter < 0.5 * sample.side))
@@ -237,7 +244,7 @@ class hydraulic_fracture {
   /// network. progress(sim) is called at the genesis' equilibrium checks.
   template <class Progress>
   void build(Progress&& progress) {
-    const auto& mat = specimen::material_by_name(p_.sample.material);
+    const auto& mat = p_.micro ? *p_.micro : specimen::material_by_name(p_.sample.material);
     mat_ = &mat;
     const double rmin = p_.resolved_r_min();
     g_ = hf_genesis_params(p_.sample.side, rmin, p_.seed);
@@ -470,7 +477,7 @@ class hydraulic_fracture {
   template <class Extra>
   void restore(const std::string& path, Extra&& extra) {
     if (built_) throw simulation_error("hfdem: hydraulic_fracture: restore() replaces build(); the run is already built");
-    mat_ = &specimen::material_by_name(p_.sample.material);
+    mat_ = p_.micro ? &*p_.micro : &specimen::material_by_name(p_.sample.material);
     g_ = hf_genesis_params(p_.sample.side, p_.resolved_r_min(), p_.seed);
     io::load_checkpoint(path, sim_, [&](const io::archive_reader& r) {
       const auto ver = r.get_scalar<std::uint32_t>("hf.version");
@@ -503,6 +510,11 @@ class hydraulic_fracture {
       t += b;
     };
     t += "sample=" + std::string(p_.sample.name) + " material=" + std::string(p_.sample.material) + " ";
+    if (p_.micro)
+      for (double x : {p_.micro->density, p_.micro->emod, p_.micro->fric, p_.micro->kratio, p_.micro->pb_rmul,
+                       p_.micro->pb_emod, p_.micro->pb_ten, p_.micro->pb_ten_sd, p_.micro->pb_mcf, p_.micro->pb_coh,
+                       p_.micro->pb_coh_sd, p_.micro->pb_fa, p_.micro->pb_kratio})
+        num("micro", x);
     num("side", p_.sample.side);
     num("wellbore_diameter", p_.sample.wellbore_diameter);
     num("open_length", p_.sample.open_length);
