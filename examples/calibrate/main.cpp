@@ -10,18 +10,23 @@
 //             [--stop-after-cycles N] [--crack-free-window]
 //   calibrate --fit --material mortar --out DIR  [--target-file targets.toml] [--params start.toml]
 //             [--max-evaluations 30] [--time-budget 3300] [--search-seeds 2] [--seeds 5]
-//             [--size-factor 0.5] [--rate 3e-7] [--tests ucs,biaxial] [--crack-free-window]
+//             [--size-factor 0.5] [--rate 3e-7] [--tests ucs,biaxial] [--no-crack-free-window]
 //
 // --fit (issue 5 item 5, experiment/calibration_fit.hpp): searches the micro-parameters (emod
 // with pb_emod tied, kratio with pb_kratio tied, pb_coh, pb_fa, fric; pb_ten when a tensile
 // target is given) on small evaluations (--search-seeds seeds, UCS + biaxial at 10 and 25 MPa)
 // until E, nu, UCS, cohesion, friction angle (and tensile strength if targeted) are within
 // tolerance, then confirms with --seeds seeds, UCS + biaxial at 10/15/20/25 MPa (+ the --tests
-// given). Fit defaults: half size, 3e-7 per cycle. Writes DIR/fit_iterations.csv (every
-// evaluation, as it finishes), DIR/fitted.toml (accepted by --params), and the suite outputs of
-// the confirmation (summary.json with fitted_parameters and fit, curves/, pictures).
+// given). Fit defaults: half size, 3e-7 per cycle, E and nu below the first crack. Writes
+// DIR/fit_iterations.csv (every evaluation, as it finishes), DIR/fitted.toml (accepted by
+// --params), and the suite outputs of the confirmation (summary.json with fitted_parameters and
+// fit, curves/, pictures).
 // --crack-free-window: E and nu from the UCS curve below its first crack (window 20-60 % of the
-// peak cut at the crack-free fraction; analysis::elastic_fit_params::end_before_first_crack).
+// peak cut at the crack-free fraction; analysis::elastic_fit_params::end_before_first_crack,
+// applied in experiment::extract_properties). Default: on with --fit (the elastic constants of
+// the pre-crack branch, MODEL.md §7; a window that reaches past the first crack measures crack
+// dilatancy, docs/calibration.md), off without it (the suite's 20-60 % window);
+// --no-crack-free-window switches it off for a fit.
 //
 // --checkpoint-every N: DIR/checkpoint.hfdem lists the generated specimens (each kept in
 // checkpoint.hfdem.seed<k>) and the finished tests with their results; a running test saves
@@ -89,7 +94,7 @@ int main(int argc, char** argv) {
   std::string target_file;
   unsigned seeds = 5, threads = 2;
   double size_factor = 1.0, rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
-  bool plane_strain = false, quiet = false, fit = false, crack_free = false;
+  bool plane_strain = false, quiet = false, fit = false, crack_free = false, no_crack_free = false;
   std::size_t max_evaluations = 30;
   unsigned search_seeds = 2;
   double time_budget = 3300;
@@ -113,7 +118,10 @@ int main(int argc, char** argv) {
   app.add_option("--max-evaluations", max_evaluations, "--fit: search evaluations before the confirmation (default 30)");
   app.add_option("--time-budget", time_budget, "--fit: wall seconds for the whole fit (default 3300)");
   app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)");
-  app.add_flag("--crack-free-window", crack_free, "E and nu from the UCS curve below its first crack");
+  app.add_flag("--crack-free-window", crack_free,
+               "E and nu from the UCS curve below its first crack (default with --fit)");
+  app.add_flag("--no-crack-free-window", no_crack_free,
+               "E and nu from the 20-60 % window even if it reaches past the first crack (default without --fit)");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_option("--checkpoint-every", every, "checkpoint a running test every N loading cycles (DIR/checkpoint.hfdem*)");
   app.add_option("--restart", restart, "continue the suite saved in this checkpoint (same options)");
@@ -139,6 +147,9 @@ int main(int argc, char** argv) {
     if (fit && !tests_given) tests = "ucs,biaxial";  // the confirmation; the fitted properties add what they need
     if (fit && !size_given) size_factor = 0.5;
     if (fit && !rate_given) rate = 3e-7;
+    if (crack_free && no_crack_free)
+      throw invalid_parameter("hfdem: parameter '--crack-free-window' cannot be combined with --no-crack-free-window");
+    if (fit && !no_crack_free) crack_free = true;  // fit default: E and nu of the pre-crack branch
     experiment::calibration_params p;
     p.tension = p.ucs = p.biaxial = p.brazilian = false;
     std::stringstream ss(tests);
@@ -201,7 +212,6 @@ int main(int argc, char** argv) {
       res = experiment::run_calibration(mat, p, [&](std::size_t done, std::size_t total, const std::string& w) {
         if (!quiet) std::fprintf(stderr, "calibrate %s: [%zu/%zu] %s\n", std::string(mat.name).c_str(), done, total, w.c_str());
       }, ck);
-      if (crack_free) experiment::refit_elastic(res, p);
     } else {
       // Confirmation: the suite options (seeds, size, rate, tests) with the four SPEC confinements;
       // search: the same with --search-seeds seeds and UCS + biaxial at 10 and 25 MPa.
@@ -343,24 +353,13 @@ int main(int argc, char** argv) {
     set["size_factor"] = p.size_factor;
     set["threads"] = double(p.threads);
     set["fit_window"] = io::json_value::array({p.fit.lower_fraction, p.fit.upper_fraction});
+    set["crack_free_window"] = p.fit.end_before_first_crack;  // window ended below the first crack
     j["settings"] = set;
     j["wall_time_s"] = res.wall_time;
     if (fitted) {
       const auto& f = *fitted;
       io::json_value fpj = io::json_value::object();
-      fpj["density"] = mat.density;
-      fpj["emod"] = mat.emod;
-      fpj["fric"] = mat.fric;
-      fpj["kratio"] = mat.kratio;
-      fpj["pb_rmul"] = mat.pb_rmul;
-      fpj["pb_emod"] = mat.pb_emod;
-      fpj["pb_ten"] = mat.pb_ten;
-      fpj["pb_ten_sd"] = mat.pb_ten_sd;
-      fpj["pb_mcf"] = mat.pb_mcf;
-      fpj["pb_coh"] = mat.pb_coh;
-      fpj["pb_coh_sd"] = mat.pb_coh_sd;
-      fpj["pb_fa"] = mat.pb_fa;
-      fpj["pb_kratio"] = mat.pb_kratio;
+      for (const auto& fd : experiment::micro_fields) fpj[std::string(fd.name)] = mat.*(fd.member);
       j["fitted_parameters"] = fpj;
       // the targets the fit used (a --target-file replaces the SPEC row)
       const experiment::fit_vector tv = experiment::target_vector(targets), tol = fp.tolerance.vector();

@@ -15,7 +15,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
+#include <vector>
 
 using namespace hfdem;
 using namespace hfdem::experiment;
@@ -269,32 +271,112 @@ TEST_CASE("calibration fit: a real tiny fit of E by emod reaches the target in t
   CHECK(std::abs(r.errors[0]) <= 0.05);
 }
 
-TEST_CASE("calibration fit: refit_elastic applies the crack-free window to every seed's UCS record") {
+TEST_CASE("calibration fit: extract_properties applies the crack-free window to every seed's UCS record") {
   // Two seeds with the same synthetic UCS record: elastic (E 10 GPa, nu 0.25) to 12 MPa, then
   // cracking with d eps_2/d eps_1 = -1 up to the peak 30 MPa at eps_1 = 8.4e-3.
-  calibration_result r;
-  r.seeds.resize(2);
-  for (auto& s : r.seeds) {
+  std::vector<seed_run> seeds(2);
+  for (auto& s : seeds) {
     uniaxial_result u;
     for (int i = 0; i <= 940; ++i) {
       const double e = 1e-5 * i, ec = 1.2e-3, D = 7.2e-3, d = std::max(0.0, e - ec);
       test_sample x{.step = std::uint64_t(i), .axial_strain = e};
       x.axial_stress = e <= ec ? 10e9 * e : 12e6 + 5e9 * d * (1 - d / (2 * D));
       x.lateral_strain = e <= ec ? -0.25 * e : -0.25 * ec - d;
-      x.cracks_shear = e <= ec ? 0 : std::size_t(1 + 1e4 * d);
+      // the first crack in the sample after 12 MPa, half of them tensile
+      x.cracks_tension = e <= ec ? 0 : std::size_t(1 + 5e3 * d);
+      x.cracks_shear = e <= ec ? 0 : std::size_t(5e3 * d);
       u.history.add(x);
     }
     u.peak_stress = u.history.peak_axial_stress();
     s.ucs = u;
   }
+  auto poisson_of = [&](const std::vector<seed_run>& rs) {
+    std::vector<double> v;
+    for (const auto& s : rs) v.push_back(s.poisson);
+    return stat_of(v);
+  };
   calibration_params p = default_fit_search_settings();
-  refit_elastic(r, p);  // default window 20-60 %: includes the cracking branch
-  CHECK(r.poisson.mean > 0.35);
-  CHECK(r.poisson.n == 2);
+  p.fit.end_before_first_crack = false;
+  for (auto& s : seeds) extract_properties(s, p);  // default window 20-60 %: includes the cracking branch
+  CHECK(seeds[0].ucs_stress == doctest::Approx(30e6).epsilon(1e-6));
+  CHECK(poisson_of(seeds).mean > 0.35);
+  CHECK(poisson_of(seeds).n == 2);
   p.fit.end_before_first_crack = true;
-  refit_elastic(r, p);
-  CHECK(r.young.mean == doctest::Approx(10e9).epsilon(1e-9));
-  CHECK(r.poisson.mean == doctest::Approx(0.25).epsilon(1e-9));
-  CHECK(r.poisson.sd == doctest::Approx(0.0).scale(1));
-  CHECK(r.seeds[1].poisson == doctest::Approx(0.25).epsilon(1e-9));
+  for (auto& s : seeds) extract_properties(s, p);
+  for (const auto& s : seeds) {
+    CHECK(s.young == doctest::Approx(10e9).epsilon(1e-9));
+    CHECK(s.poisson == doctest::Approx(0.25).epsilon(1e-9));
+    CHECK(s.young_2d == doctest::Approx(10e9).epsilon(1e-9));
+  }
+  CHECK(poisson_of(seeds).mean == doctest::Approx(0.25).epsilon(1e-9));
+  CHECK(poisson_of(seeds).sd == doctest::Approx(0.0).scale(1));
+  // cracks from the first sample on: no crack-free window, E and nu are NaN (not the default window)
+  seed_run cracked = seeds[0];
+  for (auto& x : cracked.ucs->history.samples) x.cracks_tension += 1;
+  cracked.young = cracked.poisson = std::numeric_limits<double>::quiet_NaN();
+  extract_properties(cracked, p);
+  CHECK(std::isnan(cracked.young));
+  CHECK(std::isnan(cracked.poisson));
+  CHECK(cracked.ucs_stress == doctest::Approx(30e6).epsilon(1e-6));
+}
+
+TEST_CASE("parameter file: micro_fields names every micro-parameter once, read and written under its PFC name") {
+  // The reference list is written out here by hand (name, member read directly, a valid value
+  // that differs from the mortar row, > 0 required?), independently of the table.
+  using mat = specimen::material;
+  struct ref {
+    const char* name;
+    double (*get)(const mat&);
+    double value;
+    bool positive;
+  };
+  const ref refs[] = {
+      {"density", [](const mat& m) { return m.density; }, 2710, true},
+      {"emod", [](const mat& m) { return m.emod; }, 11e9, true},
+      {"fric", [](const mat& m) { return m.fric; }, 0.55, false},
+      {"kratio", [](const mat& m) { return m.kratio; }, 1.7, true},
+      {"pb_rmul", [](const mat& m) { return m.pb_rmul; }, 0.9, true},
+      {"pb_emod", [](const mat& m) { return m.pb_emod; }, 13e9, true},
+      {"pb_ten", [](const mat& m) { return m.pb_ten; }, 21e6, false},
+      {"pb_ten_sd", [](const mat& m) { return m.pb_ten_sd; }, 1.5e6, false},
+      {"pb_mcf", [](const mat& m) { return m.pb_mcf; }, 0.7, false},
+      {"pb_coh", [](const mat& m) { return m.pb_coh; }, 44e6, false},
+      {"pb_coh_sd", [](const mat& m) { return m.pb_coh_sd; }, 2.5e6, false},
+      {"pb_fa", [](const mat& m) { return m.pb_fa; }, 37, false},
+      {"pb_kratio", [](const mat& m) { return m.pb_kratio; }, 1.9, true},
+  };
+  REQUIRE(micro_fields.size() == std::size(refs));
+  const mat base = specimen::material_by_name("mortar");
+  for (std::size_t k = 0; k < micro_fields.size(); ++k) {
+    CAPTURE(refs[k].name);
+    CHECK(micro_fields[k].name == refs[k].name);  // file order
+    CHECK(micro_fields[k].positive == refs[k].positive);
+    REQUIRE(refs[k].get(base) != refs[k].value);
+    // setting this key alone changes this member alone
+    const std::string one = "material = \"mortar\"\n[micro]\n" + std::string(refs[k].name) + " = " +
+                            hfdem::detail::format_value(refs[k].value) + "\n";
+    const mat m = material_from(parse_toml_subset(one));
+    for (std::size_t j = 0; j < std::size(refs); ++j)
+      CHECK(refs[j].get(m) == (j == k ? refs[k].value : refs[j].get(base)));
+    CHECK(m.*(micro_fields[k].member) == refs[k].value);  // the table's member is that member
+    // a negative value is refused naming the key; zero too where > 0 is required
+    const std::string key = "micro." + std::string(refs[k].name);
+    const std::string neg = "material = \"mortar\"\n[micro]\n" + std::string(refs[k].name) + " = -1\n";
+    CHECK(message_of([&] { (void)material_from(parse_toml_subset(neg)); }).find(key) != std::string::npos);
+    if (refs[k].positive) {
+      const std::string zero = "material = \"mortar\"\n[micro]\n" + std::string(refs[k].name) + " = 0\n";
+      CHECK(message_of([&] { (void)material_from(parse_toml_subset(zero)); }).find(key) != std::string::npos);
+    }
+  }
+  // material_toml writes the 13 lines in that order, each once
+  const std::string text = material_toml(base);
+  std::size_t at = 0;
+  for (const auto& r : refs) {
+    const std::string line = "\n" + std::string(r.name) + " = " + hfdem::detail::format_value(r.get(base)) + "\n";
+    const std::size_t p = text.find(line, at);
+    CAPTURE(r.name);
+    REQUIRE(p != std::string::npos);
+    CHECK(text.find(line, p + 1) == std::string::npos);
+    at = p + 1;
+  }
 }

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Laboratory-test twins (experiment/): stopping rule and ramp on synthetic records, a small
-// mortar UCS against recorded regression values, the quasi-static check (halving the platen
-// rate changes the mean UCS by < 3 %), a direct tension and a Brazilian run against the
+// mortar UCS against recorded regression values, the quasi-static check (halving the suite's
+// platen rate changes the mean UCS by < 3 %), a direct tension and a Brazilian run against the
 // quantities they must satisfy by construction, and bad inputs (params, target files).
 #include <doctest/doctest.h>
 #include "support/invalid_input.hpp"
 
 #include <hfdem/analysis/macro_properties.hpp>
 #include <hfdem/experiment/brazilian_test.hpp>
+#include <hfdem/experiment/calibration.hpp>
 #include <hfdem/experiment/direct_tension.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/experiment/uniaxial_test.hpp>
@@ -38,26 +39,28 @@ struct single_thread {
 #endif
 };
 
-/// Half-size SPEC mortar specimens (19.05 mm x 47.6 mm, R_min 0.3 mm, about 1 470 discs), one
-/// per seed, generated once and copied by every test that loads one.
-struct half_mortar {
+/// SPEC mortar specimens scaled by `size` (width and height; R_min stays 0.3 mm): size 0.5 is
+/// 19.05 mm x 47.6 mm, about 1 470 discs; 0.25 about 370 discs. One per seed and size,
+/// generated once and copied by every test that loads one.
+struct small_mortar {
   simulation<specimen::genesis_model> sim;
   specimen::rectangle_vessel vessel;
   specimen::genesis_params params;
   specimen::genesis_report report;
-  explicit half_mortar(std::uint64_t seed) {
+  double size = 0;
+  small_mortar(std::uint64_t seed, double size_factor) : size(size_factor) {
     const single_thread one;
     const auto& m = specimen::material_by_name("mortar");
-    params = {.width = 0.5 * m.width, .height = 0.5 * m.height, .r_min = m.r_min, .ratio = m.ratio, .seed = seed};
+    params = {.width = size * m.width, .height = size * m.height, .r_min = m.r_min, .ratio = m.ratio, .seed = seed};
     vessel = specimen::generate(sim, m, params, report);
   }
 };
 
-const half_mortar& specimen_of(std::uint64_t seed) {
-  static std::vector<half_mortar*> cache;
+const small_mortar& specimen_of(std::uint64_t seed, double size = 0.5) {
+  static std::vector<small_mortar*> cache;
   for (auto* s : cache)
-    if (s->params.seed == seed) return *s;
-  cache.push_back(new half_mortar(seed));
+    if (s->params.seed == seed && s->size == size) return *s;
+  cache.push_back(new small_mortar(seed, size));
   return *cache.back();
 }
 
@@ -70,7 +73,7 @@ uniaxial_result ucs_of(std::uint64_t seed, double rate) {
                                       .equilibrium = s.params});
 }
 
-/// Regression record of half_mortar seed 1, UCS at 3e-7 per cycle (Release build, x86-64).
+/// Regression record of seed 1 at half size, UCS at 3e-7 per cycle (Release build, x86-64).
 /// Bond failure is chaotic: a change of floating-point rounding (compiler flags, FMA) moves
 /// the peak by up to about 3 %, so UCS is checked to 6 %; E (pre-failure, smooth) to 2 %.
 /// Recorded with floater elimination on (genesis default since session 2: 2 843 bonds; before,
@@ -133,20 +136,38 @@ TEST_CASE("experiment: small mortar UCS equals its regression record") {
   CHECK(f.poisson < 0.4);
 }
 
-// KNOWN FAILURE (issue 5 item 1 not met): the mean UCS still falls by about 4 % from 1.5e-7 to
-// 0.75e-7 per cycle (3e-7 -> 1.5e-7: 5 %); see docs/calibration.md "Quasi-static loading".
-// Skipped (reported as skipped by doctest, run it with --no-skip) until the loading is made
-// quasi-static enough; it runs six UCS tests and would only report the known gap.
-TEST_CASE("experiment: halving the platen rate changes the mean UCS by less than 3 %" * doctest::skip()) {
+// Issue 5 item 1: the suite's UCS loading (calibration_params: continuous, 1e-7 per cycle, 2x
+// before the first crack, stop at 0.9 x peak) against the same with both rates halved, on
+// quarter-size specimens (about 370 discs, so that the six runs stay short). Measured (Release,
+// x86-64): mean 77.99 -> 77.22 MPa (-1.0 %; seeds 67.70 / 74.99 / 91.28 -> 65.45 / 74.89 /
+// 91.31); on half-size specimens 81.53 -> 80.96 MPa (-0.7 %), docs/calibration.md
+// "Quasi-static loading". About 290 k cycles of 370 discs in all.
+TEST_CASE("experiment: halving the platen rate changes the mean UCS by less than 3 %") {
   // Mean over three seeds: one seed's peak moves by a few % under any perturbation (chaotic
   // bond failure), the mean over seeds is what the calibration reports.
+  const calibration_params suite{};
+  loading_params half = suite.loading;
+  half.strain_rate *= 0.5;  // the elastic speed-up multiplies it: both rates halve
+  auto ucs = [&](std::uint64_t seed, const loading_params& lp) {
+    const auto& s = specimen_of(seed, 0.25);
+    const single_thread one;
+    auto sim = s.sim;
+    const auto r = run_uniaxial(sim, s.vessel, {.confinement = 0, .loading = lp, .stop = suite.ucs_stop,
+                                                .equilibrium = s.params});
+    REQUIRE(r.reason == stop_reason::post_peak_drop);
+    return r.peak_stress;
+  };
   double fast = 0, slow = 0;
   for (std::uint64_t seed : {1, 2, 3}) {
-    fast += ucs_of(seed, 1.5e-7).peak_stress / 3;
-    slow += ucs_of(seed, 0.75e-7).peak_stress / 3;
+    fast += ucs(seed, suite.loading) / 3;
+    slow += ucs(seed, half) / 3;
   }
-  MESSAGE("mean UCS at 1.5e-7: " << fast / 1e6 << " MPa, at 0.75e-7: " << slow / 1e6 << " MPa");
+  MESSAGE("mean UCS at " << suite.loading.strain_rate << ": " << fast / 1e6 << " MPa, at " << half.strain_rate
+                         << ": " << slow / 1e6 << " MPa");
   CHECK(std::abs(fast - slow) < 0.03 * slow);
+  // the rate pair really differs by 2 (a test of the loading it claims to check)
+  CHECK(half.rate(10000, true) == doctest::Approx(0.5 * suite.loading.rate(10000, true)));
+  CHECK(half.rate(10000, false) == doctest::Approx(0.5 * suite.loading.rate(10000, false)));
 }
 
 TEST_CASE("experiment: strain-controlled UCS records one equilibrated sample per increment") {

@@ -58,9 +58,12 @@ struct calibration_params {
   double r_min = 0;          ///< smallest radius [m], >= 0 (0: the material's, SPEC 0.3 mm)
   /// Platen / grip loading. 1e-7 per cycle with 2x before the first crack (continuous; set
   /// loading.increment for strain-controlled UCS / biaxial loading with equilibrium holds).
-  /// The rate dependence of the peak is measured in docs/calibration.md "Quasi-static loading".
+  /// Quasi-static: halving it moves the mean UCS of 3 seeds by -0.9 % (SPEC size), -0.7 % (half
+  /// size) and -1.0 % (quarter size, tests/model); docs/calibration.md "Quasi-static loading".
   loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0};
-  stop_params ucs_stop{};                                    ///< UCS: stop at 0.8 x peak
+  /// UCS: stop at 0.9 x peak (E and nu come from the pre-peak branch, UCS is the peak; no
+  /// continuous-loading UCS rose above its peak after this drop, docs/calibration.md).
+  stop_params ucs_stop{.post_peak_fraction = 0.9};
   stop_params biaxial_stop{.post_peak_strain = 0.25};        ///< biaxial: only the peak is needed
   stop_params tension_stop{};
   stop_params brazilian_stop{.post_peak_fraction = 0.95};    ///< the split (brazilian_test.hpp)
@@ -140,13 +143,21 @@ inline property_stat stat_of(const std::vector<double>& xs) {
   return s;
 }
 
-/// \brief Macro-properties of one seed from its tests (MODEL.md §7).
+/// \brief Macro-properties of one seed from its tests (MODEL.md §7). E and nu come from the UCS
+/// record with its crack counts (cracks_tension + cracks_shear per sample), so that
+/// `p.fit.end_before_first_crack` ends the window below the first crack; without that flag the
+/// counts are ignored (the 20-60 % window as is). E and nu stay NaN when the window holds too
+/// few samples.
 inline void extract_properties(seed_run& r, const calibration_params& p) {
   if (r.ucs) {
     r.ucs_stress = r.ucs->peak_stress;
     try {
       const auto& h = r.ucs->history;
-      const auto f = analysis::elastic_moduli(h.axial_strain(), h.lateral_strain(), h.axial_stress(), p.fit);
+      std::vector<double> cracks;
+      cracks.reserve(h.samples.size());
+      for (const auto& x : h.samples) cracks.push_back(double(x.cracks_tension + x.cracks_shear));
+      const auto f =
+          analysis::elastic_moduli(h.axial_strain(), h.lateral_strain(), h.axial_stress(), cracks, p.fit);
       r.young = f.young;
       r.poisson = f.poisson;
       r.young_2d = f.young_2d;

@@ -241,45 +241,13 @@ struct fit_result {
 /// Observer called after every evaluation (e.g. fit_log::write).
 using fit_observer = std::function<void(const fit_iteration&)>;
 
-/// \brief Recomputes E and nu of every seed (and their statistics) from the UCS records with
-/// the crack counts, so that `p.fit.end_before_first_crack` takes effect (run_calibration's
-/// extraction passes no crack counts). Seeds whose window holds too few samples get NaN.
-inline void refit_elastic(calibration_result& r, const calibration_params& p) {
-  std::vector<double> e, nu, e2, nu2;
-  for (auto& s : r.seeds) {
-    if (!s.ucs) continue;
-    const auto& h = s.ucs->history;
-    std::vector<double> cracks;
-    for (const auto& x : h.samples) cracks.push_back(double(x.cracks_tension + x.cracks_shear));
-    s.young = s.poisson = s.young_2d = s.poisson_2d = std::numeric_limits<double>::quiet_NaN();
-    try {
-      const auto f = analysis::elastic_moduli(h.axial_strain(), h.lateral_strain(), h.axial_stress(), cracks, p.fit);
-      s.young = f.young;
-      s.poisson = f.poisson;
-      s.young_2d = f.young_2d;
-      s.poisson_2d = f.poisson_2d;
-    } catch (const invalid_parameter&) {
-    }
-    e.push_back(s.young);
-    nu.push_back(s.poisson);
-    e2.push_back(s.young_2d);
-    nu2.push_back(s.poisson_2d);
-  }
-  r.young = stat_of(e);
-  r.poisson = stat_of(nu);
-  r.young_2d = stat_of(e2);
-  r.poisson_2d = stat_of(nu2);
-}
-
-/// The default evaluator: runs the calibration suite on the simulation model M (then
-/// refit_elastic when the settings ask for the crack-free window).
+/// The default evaluator: runs the calibration suite on the simulation model M (E and nu with
+/// the window of `p.fit`, crack-free when `p.fit.end_before_first_crack`: extract_properties).
 template <class M = specimen::genesis_model>
 struct simulation_evaluator {
   calibration_progress progress{};
   calibration_result operator()(const specimen::material& m, const calibration_params& p) const {
-    calibration_result r = run_calibration<M>(m, p, progress);
-    if (p.fit.end_before_first_crack) refit_elastic(r, p);
-    return r;
+    return run_calibration<M>(m, p, progress);
   }
 };
 

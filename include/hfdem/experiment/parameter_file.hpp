@@ -11,12 +11,15 @@
 /// (required) and tensile_MPa, brazilian_MPa (optional).
 /// material.toml: `material = "NAME"` (the base row), then `[micro]` with any of the PFC names
 /// density, emod, fric, kratio, pb_rmul, pb_emod, pb_ten, pb_ten_sd, pb_mcf, pb_coh, pb_coh_sd,
-/// pb_fa, pb_kratio (SI units: Pa, kg/m^3, degrees).
+/// pb_fa, pb_kratio (SI units: Pa, kg/m^3, degrees). `micro_fields` is the one list of these
+/// names, in this order, with their specimen::material members: material_from, material_toml,
+/// the calibrate example's `fitted_parameters` JSON and hf_params::params_text all loop over it.
 #pragma once
 #include <hfdem/core/error.hpp>
 #include <hfdem/specimen/materials.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -27,6 +30,32 @@
 #include <string_view>
 
 namespace hfdem::experiment {
+
+/// One micro-parameter of specimen::material: its PFC name (the material.toml key under
+/// `[micro]`, the JSON key), the member, and whether material_from requires it > 0 (true) or
+/// >= 0 (false).
+struct micro_field {
+  std::string_view name;
+  double specimen::material::*member;
+  bool positive;
+};
+
+/// Every micro-parameter a material.toml may set, in file order (file comment).
+inline constexpr std::array<micro_field, 13> micro_fields = {{
+    {"density", &specimen::material::density, true},     // [kg/m^3]
+    {"emod", &specimen::material::emod, true},           // [Pa]
+    {"fric", &specimen::material::fric, false},          // [-]
+    {"kratio", &specimen::material::kratio, true},       // [-]
+    {"pb_rmul", &specimen::material::pb_rmul, true},     // [-]
+    {"pb_emod", &specimen::material::pb_emod, true},     // [Pa]
+    {"pb_ten", &specimen::material::pb_ten, false},      // [Pa]
+    {"pb_ten_sd", &specimen::material::pb_ten_sd, false},  // [Pa]
+    {"pb_mcf", &specimen::material::pb_mcf, false},      // [-]
+    {"pb_coh", &specimen::material::pb_coh, false},      // [Pa]
+    {"pb_coh_sd", &specimen::material::pb_coh_sd, false},  // [Pa]
+    {"pb_fa", &specimen::material::pb_fa, false},        // [deg]
+    {"pb_kratio", &specimen::material::pb_kratio, true},  // [-]
+}};
 
 /// Flat view of a TOML-subset document: "table.key" -> raw value text (strings unquoted).
 struct toml_subset {
@@ -186,17 +215,8 @@ inline calibration_targets targets_of(const specimen::material& m) {
 /// `[micro]` values replacing its micro-parameters; validated through contact_params.
 inline specimen::material material_from(const toml_subset& d) {
   specimen::material m = specimen::material_by_name(d.text("material"));
-  struct field { const char* key; double specimen::material::*member; bool positive; };
-  static constexpr field fields[] = {
-      {"density", &specimen::material::density, true},   {"emod", &specimen::material::emod, true},
-      {"fric", &specimen::material::fric, false},        {"kratio", &specimen::material::kratio, true},
-      {"pb_rmul", &specimen::material::pb_rmul, true},   {"pb_emod", &specimen::material::pb_emod, true},
-      {"pb_ten", &specimen::material::pb_ten, false},    {"pb_ten_sd", &specimen::material::pb_ten_sd, false},
-      {"pb_mcf", &specimen::material::pb_mcf, false},    {"pb_coh", &specimen::material::pb_coh, false},
-      {"pb_coh_sd", &specimen::material::pb_coh_sd, false}, {"pb_fa", &specimen::material::pb_fa, false},
-      {"pb_kratio", &specimen::material::pb_kratio, true}};
-  for (const auto& f : fields) {
-    const std::string key = std::string("micro.") + f.key;
+  for (const auto& f : micro_fields) {
+    const std::string key = "micro." + std::string(f.name);
     if (!d.has(key)) continue;
     const double v = d.number(key);
     if (f.positive) require_positive(key, v);
@@ -206,7 +226,7 @@ inline specimen::material material_from(const toml_subset& d) {
   for (const auto& [k, v] : d.values) {
     if (k == "material") continue;
     bool known = false;
-    for (const auto& f : fields) known = known || k == std::string("micro.") + f.key;
+    for (const auto& f : micro_fields) known = known || k == "micro." + std::string(f.name);
     if (!known) throw invalid_parameter("hfdem: parameter '" + k + "' in " + d.source + " is not a known key");
   }
   (void)specimen::contact_params(m);  // validates the combination
@@ -226,11 +246,7 @@ inline std::string material_toml(const specimen::material& m, std::string_view c
     pos = eol + 1;
   }
   os << "material = \"" << m.name << "\"\n\n[micro]\n";
-  os << "density = " << num(m.density) << "\nemod = " << num(m.emod) << "\nfric = " << num(m.fric)
-     << "\nkratio = " << num(m.kratio) << "\npb_rmul = " << num(m.pb_rmul) << "\npb_emod = " << num(m.pb_emod)
-     << "\npb_ten = " << num(m.pb_ten) << "\npb_ten_sd = " << num(m.pb_ten_sd) << "\npb_mcf = " << num(m.pb_mcf)
-     << "\npb_coh = " << num(m.pb_coh) << "\npb_coh_sd = " << num(m.pb_coh_sd) << "\npb_fa = " << num(m.pb_fa)
-     << "\npb_kratio = " << num(m.pb_kratio) << "\n";
+  for (const auto& f : micro_fields) os << f.name << " = " << num(m.*(f.member)) << "\n";
   return os.str();
 }
 
