@@ -29,7 +29,7 @@ def main():
         ax.plot([r["stress_MPa"] for r in rs], [r["breakdown_pressure_MPa"] for r in rs], m, label=f"notch {n:g}°")
     fit = s["fit"]
     xs = [r["stress_MPa"] for r in s["runs"]]
-    if fit["slope"] == fit["slope"]:  # not NaN
+    if fit["slope"] is not None and fit["slope"] == fit["slope"]:  # not NaN (JSON null when < 2 runs)
         x0, x1 = min(xs + [0.0]), max(xs)
         ax.plot([x0, x1], [fit["intercept_MPa"] + fit["slope"] * x for x in (x0, x1)], "k-",
                 label=f"P_b = {fit['intercept_MPa']:.2f} + {fit['slope']:.2f} σ (R² = {fit['r_squared']:.3f})")

@@ -5,12 +5,12 @@
 // tensile strength.
 //
 //   build/examples/hf_isotropic --out DIR [--stresses 0,6.89e6,13.79e6] [--notches 0,45]
-//       [--resolution coarse|spec] [--seed N] [--relaxation w] [--quiet]
+//       [--resolution coarse|spec] [--seed N] [--relaxation w] [--single-notch] [--quiet]
 //
-// Notches: SPEC R3b asks for two pairs (0°/90° and ±45°). The experiment installs one notch
-// line through the wellbore (two wings, one direction), so the "0/90" set is run as a single
-// notch at 0° and the "±45" set as a single notch at 45°; under isotropic stress the direction
-// only changes which packing the notch meets. Open wellbore length: 4 cm (as the R3 mortar;
+// Notches: SPEC R3b asks for two pairs (0°/90° and ±45°). A notch set a runs with two notch
+// lines through the wellbore (four wings): a and a + 90° (hf_params::extra_notch_angles_deg),
+// i.e. 0° and 90°, and 45° and 135° (= -45°). --single-notch runs one line (two wings) at a
+// only, as before. Open wellbore length: 4 cm (as the R3 mortar;
 // R3b gives none). Writes DIR/summary.json, DIR/run_<stress>MPa_<notch>deg.csv (pressure-time)
 // and DIR/breakdown_vs_stress.png (tools/hf_isotropic_plot.py).
 #include <CLI/CLI.hpp>
@@ -80,13 +80,18 @@ int main(int argc, char** argv) {
   std::vector<double> stresses{0.0, 6.89e6, 13.79e6}, notches{0.0, 45.0};
   std::uint64_t seed = 1;
   double omega = 0.25;  // as examples/hydraulic_fracture (docs/validation.md)
-  bool quiet = false;
+  double vcap = ex::hf_params{}.volume_change_cap;
+  bool quiet = false, no_void = false, drained = false, single = false;
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--stresses", stresses, "isotropic stresses [Pa]")->delimiter(',');
   app.add_option("--notches", notches, "notch directions [deg] (0: the 0/90 set, 45: the ±45 set)")->delimiter(',');
   app.add_option("--resolution", resolution, "coarse (default) or spec (R_min 0.3 mm)");
   app.add_option("--seed", seed, "packing seed");
   app.add_option("--relaxation", omega, "omega of the relaxed pressure forces, (0, 1] (default 0.25)");
+  app.add_option("--volume-cap", vcap, "|dV|/V booked per flow step, the rest carried (0: none; hydraulic_fracture.hpp)");
+  app.add_flag("--no-cavitation-void", no_void, "plain P >= 0 floor instead of the cavitation void (hydraulic_fracture.hpp)");
+  app.add_flag("--drained-split", drained, "pressure forces frozen during the mechanical sub-steps (before the undrained split; hydraulic_fracture.hpp)");
+  app.add_flag("--single-notch", single, "one notch line per set (two wings) instead of the pair a, a + 90 deg");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -105,8 +110,12 @@ int main(int argc, char** argv) {
         p.sample.wellbore_diameter = 0.01;  // SPEC.md §4 R3b
         p.sample.sigma_H = p.sample.sigma_h = s;
         p.notch_angle_deg = notches[k];
+        if (!single) p.extra_notch_angles_deg = {notches[k] + 90.0};   // the pair (SPEC R3b)
         p.r_min = ex::hf_r_min(ex::hf_resolution_by_name(resolution), p.sample.side);
         p.force_relaxation = omega;
+        p.volume_change_cap = vcap;
+        p.cavitation_void = !no_void;
+        p.undrained_split = !drained;
         ex::hydraulic_fracture hf(p);
         hf.build();
         hf.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
@@ -147,7 +156,8 @@ int main(int argc, char** argv) {
     j["series"] = std::string("SPEC R3b: mortar, 15 cm, 1 cm wellbore, isotropic stress, open length 4 cm");
     j["resolution"] = resolution;
     j["seed"] = double(seed);
-    j["notch_note"] = std::string("one notch line (two wings) per run: 0 deg stands for the 0/90 pair, 45 for +-45");
+    j["notch_note"] = single ? std::string("one notch line (two wings) per run: 0 deg stands for the 0/90 pair, 45 for +-45")
+                             : std::string("two notch lines (four wings) per run: a and a + 90 deg (0/90, and 45/135 = +-45)");
     j["runs"] = runs;
     j["fit"] = fit_json(least_squares(xs, ys));  // all runs
     io::json_value per = io::json_value::object();

@@ -38,10 +38,12 @@
 
 #include "checkpointing.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -171,9 +173,10 @@ int main(int argc, char** argv) {
   CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
   std::string sample = "mortar", out, resolution = "coarse", aperture_file, params_file, every, restart;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
+  double c_inj = 0;
   std::uint64_t seed = 1, mech = 20, vtk_every = 25, stop_after = 0;
   double pstep = 0.1e6, ufr = 1e-2, omega = 0.25;  // 0.25: sandstone1.2 diverged with 0.5 (docs/validation.md)
-  bool quiet = false, dry = false, no_void = false;
+  bool quiet = false, dry = false, no_void = false, drained = false;
   double vcap = ex::hf_params{}.volume_change_cap;
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
   app.add_option("--out", out, "output directory")->required();
@@ -182,6 +185,8 @@ int main(int argc, char** argv) {
   app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
   app.add_option("--params", params_file, "micro-parameters (material.toml, e.g. calibrate --fit's fitted.toml; default: SPEC §2 row)");
   app.add_option("--fluid-bulk-modulus", kf, "K_f [Pa] (SPEC: 1e9)");
+  app.add_option("--injection-compliance", c_inj,
+                 "injection-system compliance per metre of thickness [m^3/Pa/m], added to the wellbore's storage (default 0)");
   app.add_option("--rate", rate, "injection rate [m^3/s] (SPEC: 1.6667e-9 = 0.1 cc/min)");
   app.add_option("--tensile-strength", tensile, "T for the classical criteria [Pa] (default: the material's)");
   app.add_option("--mech-steps", mech, "minimum mechanical steps per flow step");
@@ -192,6 +197,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "packing seed");
   app.add_flag("--dry-pores", dry, "dry domains are P = 0 sinks until filled (default: saturated at P = 0)");
   app.add_flag("--no-cavitation-void", no_void, "plain P >= 0 floor instead of the cavitation void (hydraulic_fracture.hpp)");
+  app.add_flag("--drained-split", drained, "pressure forces frozen during the mechanical sub-steps (before the undrained split; hydraulic_fracture.hpp)");
   app.add_option("--volume-cap", vcap, "|dV|/V booked per flow step, the rest carried (0: none; hydraulic_fracture.hpp)");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_option("--checkpoint-every", every, "write DIR/checkpoint.hfdem every N flow steps, or every T flow seconds (Ts)");
@@ -203,6 +209,7 @@ int main(int argc, char** argv) {
     ex::hf_params p{.sample = ex::hf_sample_by_name(sample), .seed = seed};
     p.r_min = rmin > 0 ? rmin : ex::hf_r_min(ex::hf_resolution_by_name(resolution), p.sample.side);
     p.fluid_bulk_modulus = kf;
+    p.injection_compliance = c_inj;
     p.injection_rate = rate;
     p.mech_steps = mech;
     p.max_mech_steps = std::max<std::uint64_t>(p.max_mech_steps, 100 * mech);
@@ -212,6 +219,7 @@ int main(int argc, char** argv) {
     p.dry_pores = dry;
     p.cavitation_void = !no_void;
     p.volume_change_cap = vcap;
+    p.undrained_split = !drained;
     if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
     if (!params_file.empty()) p.micro = ex::material_from(ex::read_toml_subset(params_file));
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
@@ -309,7 +317,21 @@ int main(int argc, char** argv) {
       t.push_back(r.time);
       P.push_back(r.pressure);
     }
-    const auto ev = an::find_pressure_events(t, P, {});
+    // Initiation and breakdown from the record up to the fracture reaching a side (as
+    // hf_isotropic): after that an unconfined specimen can split and one pore's volume jump in a
+    // step, a spike that is not a breakdown (sandstone2.5, docs/validation.md). The stabilised
+    // pressure is, by definition, read after that time, from the whole record.
+    auto ev = an::find_pressure_events(t, P, {});
+    if (hf.reached_time() >= 0) {
+      const auto n_reach = std::size_t(std::upper_bound(t.begin(), t.end(), hf.reached_time()) - t.begin());
+      if (n_reach >= 3 && n_reach < t.size()) {
+        auto up_to = an::find_pressure_events(std::span<const double>(t).first(n_reach),
+                                              std::span<const double>(P).first(n_reach), {});
+        up_to.stabilised = ev.stabilised;
+        up_to.stabilised_pressure = ev.stabilised_pressure;
+        ev = up_to;
+      }
+    }
     double t_first = std::nan(""), p_first = std::nan("");
     for (const auto& e : hf.sim().cracks.events)
       if (hf.on_wellbore(e.particle_a, e.particle_b)) {
@@ -397,6 +419,7 @@ int main(int argc, char** argv) {
     if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / ex::millidarcy;
     j["target_permeability_md"] = p.sample.permeability_md;
     j["fluid_bulk_modulus_Pa"] = p.fluid_bulk_modulus;
+    j["injection_compliance_m3_per_Pa_m"] = p.injection_compliance;
     j["viscosity_Pa_s"] = p.viscosity;
     j["injection_rate_m3_per_s"] = p.injection_rate;
     j["injection_rate_per_thickness_m2_per_s"] = p.injection_rate / p.sample.open_length;

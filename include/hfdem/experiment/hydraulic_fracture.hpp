@@ -4,10 +4,13 @@
 /// x, sigma_h on y, held during injection), aperture parameters from the permeability
 /// calibration (experiment/permeameter.hpp, so the matrix has the sample's permeability, or
 /// given), a central wellbore carved out (specimen::carve_wellbore), an optional strength-free
-/// notch along sigma_H or sigma_h (specimen::install_notch), pore pressure 0 initially and at
+/// notch along sigma_H or sigma_h (specimen::install_notch; further notch lines through the hole
+/// with extra_notch_angles_deg, e.g. SPEC R3b's 0/90 and +-45 pairs), pore pressure 0 initially and at
 /// the four drained sides, the wellbore a domain of its own volume with the fluid's
-/// compressibility, constant injection rate per unit thickness Q / h_open (SPEC.md §4, MODEL.md
-/// §8.5), viscosity 100 000 cp.
+/// compressibility (plus an optional injection-system compliance C, `injection_compliance`:
+/// storage (V_w / K_f + C) dP/dt, implicit_solver's extra compliance, so the time axis can be
+/// matched to a laboratory pump), constant injection rate per unit thickness Q / h_open
+/// (SPEC.md §4, MODEL.md §8.5), viscosity 100 000 cp.
 ///
 /// Flow: pipes of intact bonds use the residual-closure law w0 F0 / (F + F0) (MODEL.md §8.3); a
 /// broken bond's pipe persists (pinned contact) and, once its contact carries no compression,
@@ -20,7 +23,7 @@
 /// (specimen::network_force_ratio) is below `ufr_tolerance` or `max_mech_steps` are spent (the
 /// automatic adaptation of N_m asked by §8.8); then one implicit (backward-Euler) flow step of
 /// physical length dt_f. dt_f adapts so that the wellbore pressure changes by about
-/// `pressure_step` per flow step (rigid-hole ramp dP/dt = K_f Q / V_w for the first step,
+/// `pressure_step` per flow step (rigid-hole ramp dP/dt = Q / (V_w / K_f + C) for the first step,
 /// MODEL.md §8.5) and never grows while bonds are breaking. The MODEL.md §8.7 |dV|/V limit
 /// (halve dt_f when some domain's |dV|/V exceeded `max_volume_change`) is available but off by
 /// default: it is an accuracy rule of the explicit scheme; with the implicit solver a short
@@ -47,7 +50,7 @@
 /// step can raise a fast-closing pore by K_f 0.02 at most (docs/validation.md: it had reached
 /// 1-2 GPa and blown the specimen apart). Both leave the confined breakdowns within 1 %.
 ///
-/// Wellbore ledger (issue 6 item 8, hf_record): injected Q dt, storage V_w dP / K_f + dV_w (dV_w
+/// Wellbore ledger (issue 6 item 8, hf_record): injected Q dt, storage (V_w / K_f + C) dP + dV_w (dV_w
 /// as the solver booked it), outflow through the wellbore's pipes, and the void: after breakdown
 /// the hole and the fracture open faster than the injection fills them and the floor clips the
 /// wellbore's pressure at 0; the volume that clip adds (implicit_solver::floor_added) is the
@@ -72,6 +75,23 @@
 /// (k_f c = fluid over mechanical stiffness); the equilibrium is unchanged and the forces lag
 /// the pressure by about dt_f / omega. omega = 1 is the plain staggered scheme.
 ///
+/// Undrained split (default, `undrained_split`; Kim, Tchelepi & Juanes 2011): during the
+/// mechanical sub-steps a wet domain (free, P > 0, no void) pushes with
+/// undrained_pressure = P_r + K_f (V_ref - V) / V_ref, V_ref its volume at the last flow step,
+/// updated every `undrained_interval` mechanical steps: the fluid is a spring inside the
+/// mechanics, and the flow step then drains it. Without it (the drained split: forces of P_r
+/// frozen for the sub-steps) the coarse 15 cm mortar at 6.89 MPa isotropic, notch 45 deg, seed 1,
+/// oscillated from 50 s on, before any crack: two pores on the wellbore wall breathed by 0.5-5 %
+/// of their volume per flow step (P 0 -> 40 MPa, period about 7 flow steps = 140 mechanical steps
+/// whatever dt_f), the dt_f controller went to its floor and a 75.9 MPa spike broke the wall.
+/// The sub-steps stopped at mech_steps every time (the network force ratio was 1e-3, below
+/// ufr_tolerance), i.e. these pores were not in equilibrium: the P_r forces act as a delayed
+/// spring, and a smaller omega (0.1) made it start earlier (16 s), so per-domain relaxation
+/// factors (Aitken) would not cure it. With the undrained split the same run ramps smoothly
+/// (largest |dV|/V per flow step 1e-4 instead of 5e-3). The hold between updates is a delay
+/// too: tests/flow/test_undrained_split.cpp's scalar piston (k_f c = 20) is stable with an
+/// update every step and not every 5, hence the default 1.
+///
 /// Stop: when a crack that broke after the first crack at the hole (wellbore wall or notch tip,
 /// within r_w + notch length + 2 R_max of the centre) lies within `boundary_margin`
 /// R_max of a side of the box (the fracture reached the boundary), the run continues for
@@ -91,6 +111,7 @@
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/core/error.hpp>
 #include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/experiment/permeameter.hpp>
 #include <hfdem/flow/aperture/per_class.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
@@ -125,8 +146,15 @@ struct hf_params {
   /// Notch length beyond the wellbore wall in mean disc diameters [-], > 0 (issue: 1-2 diameters).
   double notch_diameters = 1.5;
   std::optional<double> notch_angle_deg{};  ///< override the sample's notch direction [deg]
+  /// Further notch lines (two wings each, the same length) through the wellbore [deg], e.g. {90}
+  /// with a notch at 0 for SPEC R3b's 0/90 pair, {-45} with 45 for the +-45 pair; needs a notch.
+  std::vector<double> extra_notch_angles_deg{};
   double injection_rate = spec_injection_rate;   ///< Q [m^3/s] (SPEC.md §4: 0.1 cc/min), > 0
   double fluid_bulk_modulus = spec_fluid_bulk_modulus;  ///< K_f [Pa], > 0
+  /// Compliance of the injection system (pump, lines) per metre of thickness [m^3/Pa/m], >= 0,
+  /// added to the wellbore's storage: (V_w / K_f + C) dP/dt (file comment); 0 = none. A
+  /// laboratory system's C_lab [m^3/Pa] enters as C_lab / open_length.
+  double injection_compliance = 0;
   double viscosity = spec_viscosity;  ///< mu_f [Pa s], > 0
   /// Aperture law; unset = calibrate w0 on the confined specimen to the sample's permeability.
   std::optional<flow::residual_closure::params> aperture{};
@@ -145,6 +173,11 @@ struct hf_params {
   std::uint64_t max_mech_steps = 2000;  ///< cap of mechanical steps per flow step [-], >= mech_steps
   double ufr_tolerance = 1e-2;        ///< network force ratio that ends the mechanical sub-steps [-], > 0
   double force_relaxation = 0.5;      ///< omega of the relaxed pressure forces [-] in (0, 1] (file comment)
+  /// Undrained split (file comment): during the mechanical sub-steps a wet domain pushes with
+  /// P_r + K_f (V_ref - V) / V_ref (V_ref: its volume at the last flow step); false = the drained
+  /// split (pressure forces frozen between flow steps, before issue 6's coupling fix).
+  bool undrained_split = true;
+  std::uint64_t undrained_interval = 1;  ///< mechanical steps between undrained force updates [-], >= 1
   std::uint64_t settle_cycles = 3000; ///< equilibrium cycles after carving the wellbore [-]
   // fluid step
   double pressure_step = 0.1e6;       ///< target |dP_w| per flow step [Pa], > 0
@@ -178,8 +211,13 @@ struct hf_params {
     require_non_negative("r_min", r_min);
     require_positive("notch_diameters", notch_diameters);
     if (notch_angle_deg) require_finite("notch_angle_deg", *notch_angle_deg);
+    for (double a : extra_notch_angles_deg) require_finite("extra_notch_angles_deg", a);
+    if (!extra_notch_angles_deg.empty() && sample.notch == notch_direction::none && !notch_angle_deg)
+      throw invalid_parameter("hfdem: parameter 'extra_notch_angles_deg' needs a notch (sample.notch or notch_angle_deg)");
     require_positive("injection_rate", injection_rate);
     require_positive("fluid_bulk_modulus", fluid_bulk_modulus);
+    require_finite("injection_compliance", injection_compliance);
+    require_non_negative("injection_compliance", injection_compliance);
     require_positive("viscosity", viscosity);
     if (aperture) aperture->validate();
     require_closed("tension_multiplier", tension_multiplier, 0.0, 1.0);
@@ -187,6 +225,7 @@ struct hf_params {
     require_at_least("max_mech_steps", double(max_mech_steps), double(mech_steps));
     require_positive("ufr_tolerance", ufr_tolerance);
     require_open("force_relaxation", force_relaxation, 0.0, 1.0 + 1e-12);
+    require_at_least("undrained_interval", double(undrained_interval), 1.0);
     require_positive("pressure_step", pressure_step);
     require_positive("max_volume_change", max_volume_change);
     require_non_negative("volume_change_cap", volume_change_cap);
@@ -207,6 +246,15 @@ struct hf_params {
   }
 };
 
+/// \brief The pressure a wet domain's fluid exerts between flow steps under the undrained split
+/// (file comment) [Pa]: the relaxed pressure p_r plus the undrained response of the fluid to the
+/// pore's volume change since the last flow step, K_f (V_ref - V) / V_ref (MODEL.md §8.4 eq.
+/// (4-5) without flow), floored at 0 (the fluid cavitates).
+inline double undrained_pressure(double p_r, double v_ref, double v, double k_f) {
+  // undrained split: Kim, Tchelepi & Juanes, CMAME 200 (2011) 2094-2116
+  return std::max(0.0, p_r + k_f * (v_ref - v) / v_ref);
+}
+
 /// One recorded flow step.
 struct hf_record {
   double time = 0;             ///< flow time at the end of the step [s]
@@ -218,7 +266,7 @@ struct hf_record {
   double ufr = 0;                   ///< network force ratio after them
   double sigma_x = 0, sigma_y = 0;  ///< mean wall stresses (left/right, bottom/top) [Pa]
   double injected = 0;              ///< cumulative Q_src dt [m^3]
-  double wellbore_storage = 0;      ///< cumulative V_w dP / K_f + dV_w [m^3]
+  double wellbore_storage = 0;      ///< cumulative (V_w / K_f + C) dP + dV_w [m^3] (C: injection_compliance)
   double wellbore_outflow = 0;      ///< cumulative flow from the wellbore into the specimen [m^3]
   /// Cumulative fluid volume the P >= 0 floor added to the wellbore [m^3] (its cavitation void,
   /// file comment): injected + wellbore_void = wellbore_storage + wellbore_outflow.
@@ -274,6 +322,10 @@ class hydraulic_fracture {
       notch_rep_ = specimen::install_notch(sim_, {.x = centre_.x, .y = centre_.y, .wellbore_radius = r_w_,
                                                   .length = notch_length_, .angle = notch_angle_},
                                            jp);
+      for (double a : p_.extra_notch_angles_deg)   // further notch lines (SPEC R3b notch pairs)
+        notch_rep_.contacts += specimen::install_notch(sim_, {.x = centre_.x, .y = centre_.y, .wellbore_radius = r_w_,
+                                                               .length = notch_length_, .angle = a},
+                                                        jp).contacts;
     }
     settle_ = specimen::equilibrate(sim_, vessel_, g_, p_.settle_cycles, g_.stress_tolerance, [](const auto&) {});
     sim_.cracks.clear();  // cracks of the confinement / carving are not part of the injection record
@@ -290,6 +342,7 @@ class hydraulic_fracture {
     cp.apply_forces = false;  // written here from the relaxed pressures (file comment)
     cp.max_volume_change = p_.volume_change_cap;  // divergence guard (file comment)
     flow_ = std::make_unique<coupling>(sim_, cp, law_, flow::sub_cycled{.n_mech = p_.mech_steps});
+    apply_injection_compliance();
     const auto& net = flow_->network();
     if (net.wellbore() == flow::no_index)
       throw simulation_error("hfdem: hydraulic_fracture: the wellbore centre lies in no pore domain");
@@ -308,6 +361,8 @@ class hydraulic_fracture {
         if (d != net.wellbore()) flow_->state().fixed[d] = 1;  // dry: a P = 0 sink until filled
     force_.assign(net.num_discs(), vec<dim2, double>::Zero());
     scratch_.assign(net.num_discs(), vec<dim2, double>::Zero());
+    v_ref_.assign(net.volumes().begin(), net.volumes().end());
+    applied_.assign(net.num_domains(), 0.0);
     built_ = true;
   }
   void build() {
@@ -334,7 +389,10 @@ class hydraulic_fracture {
     auto& cur = cursor_;
     if (cur.finished) return true;
     if (!cur.started) {
-      const double ramp = p_.fluid_bulk_modulus * q_src / net.volume(wb);  // MODEL.md §8.5 rigid-hole ramp
+      // MODEL.md §8.5 rigid-hole ramp, with the injection system's compliance in series
+      const double c_inj = p_.injection_compliance;
+      const double ramp = c_inj > 0 ? q_src / (net.volume(wb) / p_.fluid_bulk_modulus + c_inj)
+                                    : p_.fluid_bulk_modulus * q_src / net.volume(wb);
       dt_ramp_ = p_.pressure_step / ramp;
       cur.t_cap = p_.max_time;
       if (!(cur.t_cap > 0)) {
@@ -360,7 +418,7 @@ class hydraulic_fracture {
       std::uint64_t m = 0;
       double ufr = 0;
       do {
-        sim_.run(p_.mech_steps);
+        run_mechanics(p_.mech_steps);
         m += p_.mech_steps;
         ufr = specimen::network_force_ratio(sim_, g_.floater_contacts);
       } while (ufr > p_.ufr_tolerance && m + p_.mech_steps <= p_.max_mech_steps);
@@ -385,6 +443,7 @@ class hydraulic_fracture {
       }
       if (p_.dry_pores) fill_dry_domains(dt);
       write_relaxed_forces();
+      v_ref_.assign(net.volumes().begin(), net.volumes().end());  // undrained split reference
       const double p_new = cf.state().pressure[wb];
       // ledger of the wellbore (issue 6 item 8: injected + void = storage + flow into the
       // specimen); dV_w as the solver booked it (last_volume moves by it; a |dV|/V cap may
@@ -392,7 +451,8 @@ class hydraulic_fracture {
       const double vw = net.volume(wb);
       rec.injected += q_src * dt;
       rec.wellbore_storage +=
-          vw * (p_new - p_old) / cf.effective_bulk_modulus() + (cf.state().last_volume[wb] - lv_old - void_old);
+          vw * (p_new - p_old) / cf.effective_bulk_modulus() + p_.injection_compliance * (p_new - p_old) +
+          (cf.state().last_volume[wb] - lv_old - void_old);
       if (p_.cavitation_void) rec.wellbore_void = void_[wb];
       else rec.wellbore_void += cf.solver().floor_added()[wb];   // the plain floor creates it
       last_vw_ = vw;
@@ -451,7 +511,7 @@ class hydraulic_fracture {
   // ---- checkpoint / restart (file comment) ------------------------------------------------
 
   /// Version of the "hf.*" sections; bump it when their layout or meaning changes.
-  static constexpr std::uint32_t checkpoint_version = 2;  // 2: hf_record::wellbore_void, "hf.void"
+  static constexpr std::uint32_t checkpoint_version = 3;  // 2: hf_record::wellbore_void, "hf.void"; 3: "hf.vref"
 
   /// \brief Writes the whole run (sim, flow, "hf.*") and the caller's sections
   /// (`extra(io::archive_writer&)`, names not starting with "sim.", "flow." or "hf.") to `path`
@@ -488,6 +548,7 @@ class hydraulic_fracture {
       if (was != params_text())
         refuse(r, "written with other experiment parameters:\n  " + was + "\nthis run has\n  " + params_text());
       flow_ = std::make_unique<coupling>(sim_, r);
+      apply_injection_compliance();
       load_state(r);
       extra(r);
     });
@@ -511,10 +572,7 @@ class hydraulic_fracture {
     };
     t += "sample=" + std::string(p_.sample.name) + " material=" + std::string(p_.sample.material) + " ";
     if (p_.micro)
-      for (double x : {p_.micro->density, p_.micro->emod, p_.micro->fric, p_.micro->kratio, p_.micro->pb_rmul,
-                       p_.micro->pb_emod, p_.micro->pb_ten, p_.micro->pb_ten_sd, p_.micro->pb_mcf, p_.micro->pb_coh,
-                       p_.micro->pb_coh_sd, p_.micro->pb_fa, p_.micro->pb_kratio})
-        num("micro", x);
+      for (const auto& f : micro_fields) num("micro", (*p_.micro).*(f.member));  // parameter_file.hpp order
     num("side", p_.sample.side);
     num("wellbore_diameter", p_.sample.wellbore_diameter);
     num("open_length", p_.sample.open_length);
@@ -526,8 +584,10 @@ class hydraulic_fracture {
     num("seed", double(p_.seed));
     num("notch_diameters", p_.notch_diameters);
     num("notch_angle_deg", p_.notch_angle_deg ? *p_.notch_angle_deg : std::numeric_limits<double>::quiet_NaN());
+    for (double a : p_.extra_notch_angles_deg) num("extra_notch_angle_deg", a);
     num("injection_rate", p_.injection_rate);
     num("fluid_bulk_modulus", p_.fluid_bulk_modulus);
+    num("injection_compliance", p_.injection_compliance);
     num("viscosity", p_.viscosity);
     if (p_.aperture) {
       num("w0", p_.aperture->residual_aperture);
@@ -542,6 +602,8 @@ class hydraulic_fracture {
     num("max_mech_steps", double(p_.max_mech_steps));
     num("ufr_tolerance", p_.ufr_tolerance);
     num("force_relaxation", p_.force_relaxation);
+    num("undrained_split", p_.undrained_split);
+    num("undrained_interval", double(p_.undrained_interval));
     num("settle_cycles", double(p_.settle_cycles));
     num("pressure_step", p_.pressure_step);
     num("max_volume_change", p_.max_volume_change);
@@ -643,6 +705,7 @@ class hydraulic_fracture {
     w.put("hf.relaxed", relaxed_);
     w.put("hf.filled", filled_);
     w.put("hf.void", void_);
+    w.put("hf.vref", v_ref_);
     w.put_scalar("hf.wet", std::uint64_t(wet_));
     w.put("hf.force", force_);
     w.put("hf.geometry", std::vector<double>{centre_.x, centre_.y, r_w_, r_max_, notch_angle_, notch_length_, last_vw_,
@@ -682,6 +745,7 @@ class hydraulic_fracture {
     relaxed_ = r.get<double>("hf.relaxed");
     filled_ = r.get<double>("hf.filled");
     void_ = r.get<double>("hf.void");
+    v_ref_ = r.get<double>("hf.vref");
     wet_ = std::size_t(r.get_scalar<std::uint64_t>("hf.wet"));
     force_ = r.get<vec<dim2, double>>("hf.force");
     const auto geo = r.get<double>("hf.geometry");
@@ -694,6 +758,7 @@ class hydraulic_fracture {
     const auto& net = flow_->network();
     if (inst.size() != 2 || geo.size() != 9 || cn.size() != 3 || cv.size() != 2 ||
         relaxed_.size() != net.num_domains() || filled_.size() != net.num_domains() || void_.size() != net.num_domains() ||
+        v_ref_.size() != net.num_domains() ||
         force_.size() != net.num_discs() || cursor_.vol_old.size() != (cn[1] ? net.num_domains() : 0))
       refuse(r, "hf sections have inconsistent lengths");
     for (auto k : wb_pipes_)
@@ -714,8 +779,16 @@ class hydraulic_fracture {
     cursor_.dt = cv[0];
     cursor_.t_cap = cv[1];
     scratch_.assign(net.num_discs(), vec<dim2, double>::Zero());
+    applied_.assign(net.num_domains(), 0.0);
   }
 
+  // The injection system's compliance as the solver's extra storage of the wellbore (file comment).
+  void apply_injection_compliance() {
+    if (!(p_.injection_compliance > 0)) return;
+    std::vector<double> c(flow_->network().num_domains(), 0.0);
+    c[flow_->network().wellbore()] = p_.injection_compliance;
+    flow_->solver().set_extra_compliance(c);
+  }
   // Dry domains (held at 0) collect their inflow; a domain whose inflow reached its pore volume
   // is filled: from then on a free (wet) domain of eq. (4-5) (file comment).
   void fill_dry_domains(double dt) {
@@ -744,13 +817,47 @@ class hydraulic_fracture {
       relaxed_[d] += p_.force_relaxation * (st.pressure[d] - relaxed_[d]);
       if (void_[d] > 0) relaxed_[d] = 0;   // a cavitated domain has no pressure to lag (file comment)
     }
+    write_forces(relaxed_);
+  }
+  // The MODEL.md §8.6 edge-form forces of the domain pressures `pd` replace the last ones.
+  void write_forces(const std::vector<double>& pd) {
     std::fill(scratch_.begin(), scratch_.end(), vec<dim2, double>::Zero());
     flow::add_pressure_forces<double>(flow_->network(), std::span<const vec<dim2, double>>(sim_.particles.position),
-                                      std::span<const double>(sim_.particles.radius), std::span<const double>(relaxed_),
+                                      std::span<const double>(sim_.particles.radius), std::span<const double>(pd),
                                       std::span<vec<dim2, double>>(scratch_));
     auto& af = sim_.particles.applied_force;
     for (std::size_t i = 0; i < scratch_.size(); ++i) af[i] += scratch_[i] - force_[i];
     std::swap(force_, scratch_);
+  }
+  // n mechanical steps; with the undrained split the pressure forces follow the pore volumes
+  // every undrained_interval steps (file comment).
+  void run_mechanics(std::uint64_t n) {
+    if (!p_.undrained_split) {
+      sim_.run(n);
+      return;
+    }
+    auto& cf = *flow_;
+    const auto& net = cf.network();
+    const auto& st = cf.state();
+    const double kf = cf.effective_bulk_modulus();
+    for (std::uint64_t done = 0; done < n;) {
+      const std::uint64_t k = std::min(p_.undrained_interval, n - done);
+      sim_.run(k);
+      done += k;
+      cf.update_volumes();
+      const auto V = net.volumes();
+      for (std::size_t d = 0; d < applied_.size(); ++d) {
+        // a wet domain's fluid, undrained until the next flow step; dry, cavitated or
+        // zero-pressure domains hold gas or void and have no fluid stiffness
+        const bool wet = !st.fixed[d] && st.pressure[d] > 0 && !(void_[d] > 0);
+        // the wellbore's storage includes the injection system's compliance C: V_ref / K + C
+        const double k = d == net.wellbore() && p_.injection_compliance > 0
+                             ? 1 / (1 / kf + p_.injection_compliance / v_ref_[d])
+                             : kf;
+        applied_[d] = wet ? undrained_pressure(relaxed_[d], v_ref_[d], V[d], k) : relaxed_[d];
+      }
+      write_forces(applied_);
+    }
   }
   void count_cracks(hf_record& rec) const {
     rec.cracks = sim_.cracks.events.size();
@@ -798,6 +905,8 @@ class hydraulic_fracture {
   std::vector<hf_record> records_;
   std::vector<double> relaxed_, filled_;
   std::vector<double> void_;   ///< cavitation void per domain [m^3] (file comment)
+  std::vector<double> v_ref_;  ///< domain volumes at the last flow step [m^3] (undrained split)
+  std::vector<double> applied_;  ///< scratch: pressures the undrained split applies [Pa]
   std::size_t wet_ = 0;
   std::vector<vec<dim2, double>> force_, scratch_;
   analysis::point2 centre_{};

@@ -354,6 +354,14 @@ class coupled_flow {
   /// Recompute volumes and conductances at the next flow step even if no mechanical step ran
   /// (after moving discs or changing contact forces by hand).
   void invalidate_geometry() { geometry_valid_ = false; }
+  /// Recomputes only the domain volumes from the current disc positions (MODEL.md §8.2): no
+  /// re-identification, no conductances, the flow state untouched (e.g. between mechanical
+  /// sub-steps, experiment/hydraulic_fracture.hpp's undrained split); flow_step() still prepares
+  /// everything itself.
+  void update_volumes() {
+    check_particles();
+    net_.update_volumes(positions(), radii());
+  }
 
   // ---- stepping -------------------------------------------------------------------------
 

@@ -17,6 +17,12 @@
 /// ledger use the unclipped solution, so the ledger balances to solver precision.
 /// floor_added() gives the clipped volume per domain for the last step (e.g. the cavitation
 /// void of the wellbore, experiment/hydraulic_fracture.hpp).
+///
+/// Extra compliance (option, set_extra_compliance): a per-domain storage C_d [m^3/Pa] added to
+/// the fluid's, (V_d / K_f + C_d) (P^{n+1} - P^n) / dt on the left (e.g. the injection system's
+/// compliance at the wellbore, experiment/hydraulic_fracture.hpp); the ledger books C_d dP in
+/// `compressed` and the floor's share as (V_d / K_f + C_d) (0 - P). Empty (default) = none, and
+/// the arithmetic is then exactly the plain scheme's.
 /// The only header of the library that includes <Eigen/Sparse>.
 #pragma once
 #include <hfdem/core/error.hpp>
@@ -29,6 +35,7 @@
 #include <algorithm>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace hfdem::flow {
@@ -49,6 +56,18 @@ class implicit_solver {
   /// Forget the analysed pattern (call when the network object is replaced in place).
   void reset() { net_ = nullptr; }
 
+  /// \brief Extra storage C_d [m^3/Pa] per domain (file comment), each >= 0 and finite; an
+  /// empty span removes it. Its length must equal the network's domain count at step().
+  void set_extra_compliance(std::span<const S> c) {
+    for (std::size_t d = 0; d < c.size(); ++d) {
+      require_finite("extra_compliance", double(c[d]));
+      require_non_negative("extra_compliance", double(c[d]));
+    }
+    extra_.assign(c.begin(), c.end());
+  }
+  /// The extra storage per domain [m^3/Pa] (empty: none).
+  std::span<const S> extra_compliance() const { return extra_; }
+
   /// \brief Advances the pressures by dt [s] with one backward-Euler solve.
   /// dV_d = net.volume(d) - st.last_volume[d] is consumed by this call.
   void step(const domain_network<S>& net, flow_state<S>& st, S dt) {
@@ -59,6 +78,10 @@ class implicit_solver {
     const auto V = net.volumes();
     const auto pipes = net.pipes();
     const S kf = st.fluid.bulk_modulus;
+    const bool extra = !extra_.empty();
+    if (extra && extra_.size() != nd)
+      throw invalid_parameter("hfdem: parameter 'extra_compliance' has " + std::to_string(extra_.size()) +
+                              " entries, the network " + std::to_string(nd) + " domains");
     S* val = A_.valuePtr();
     std::fill(val, val + A_.nonZeros(), S(0));
     for (std::size_t d = 0; d < nd; ++d) {
@@ -66,7 +89,7 @@ class implicit_solver {
         val[diag_[d]] = S(1);
         rhs_[Eigen::Index(d)] = st.pressure[d];
       } else {
-        const S c = V[d] / (kf * dt);
+        const S c = extra ? (V[d] / kf + extra_[d]) / dt : V[d] / (kf * dt);  // storage (file comment)
         val[diag_[d]] = c;
         rhs_[Eigen::Index(d)] = c * st.pressure[d] + st.source[d] - (V[d] - st.last_volume[d]) / dt;
       }
@@ -112,11 +135,13 @@ class implicit_solver {
       L.injected += st.source[d] * dt;
       L.volume_change += V[d] - st.last_volume[d];
       if (st.fluid.pressure_floor && p_new < S(0)) {
-        L.floor_added += -p_new * V[d] / kf;
-        floor_[d] = -p_new * V[d] / kf;
+        const S added = extra ? -p_new * (V[d] / kf + extra_[d]) : -p_new * V[d] / kf;
+        L.floor_added += added;
+        floor_[d] = added;
         p_new = S(0);
       }
       L.compressed += V[d] * (p_new - p_old) / kf;
+      if (extra) L.compressed += extra_[d] * (p_new - p_old);
       st.pressure[d] = p_new;
     }
     for (std::size_t d = 0; d < nd; ++d) st.last_volume[d] = V[d];
@@ -166,6 +191,7 @@ class implicit_solver {
   std::vector<std::size_t> diag_, off_;
   Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_;
   std::vector<S> q_, qv_, floor_;
+  std::vector<S> extra_;   ///< extra compliance per domain [m^3/Pa] (empty: none)
 };
 
 }  // namespace hfdem::flow
