@@ -153,11 +153,8 @@ inline void extract_properties(seed_run& r, const calibration_params& p) {
     r.ucs_stress = r.ucs->peak_stress;
     try {
       const auto& h = r.ucs->history;
-      std::vector<double> cracks;
-      cracks.reserve(h.samples.size());
-      for (const auto& x : h.samples) cracks.push_back(double(x.cracks_tension + x.cracks_shear));
       const auto f =
-          analysis::elastic_moduli(h.axial_strain(), h.lateral_strain(), h.axial_stress(), cracks, p.fit);
+          analysis::elastic_moduli(h.axial_strain(), h.lateral_strain(), h.axial_stress(), h.cracks(), p.fit);
       r.young = f.young;
       r.poisson = f.poisson;
       r.young_2d = f.young_2d;

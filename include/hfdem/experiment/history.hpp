@@ -105,6 +105,13 @@ struct test_history {
   std::vector<double> axial_strain() const { return column(&test_sample::axial_strain); }
   std::vector<double> lateral_strain() const { return column(&test_sample::lateral_strain); }
   std::vector<double> axial_stress() const { return column(&test_sample::axial_stress); }
+  /// Bonds broken per sample, tension + shear (for elastic_moduli's crack-free window).
+  std::vector<double> cracks() const {
+    std::vector<double> out;
+    out.reserve(samples.size());
+    for (const auto& s : samples) out.push_back(double(s.cracks_tension + s.cracks_shear));
+    return out;
+  }
 
  private:
   std::vector<double> column(double test_sample::*m) const {

@@ -318,14 +318,15 @@ class hydraulic_fracture {
     if (p_.sample.notch != notch_direction::none || p_.notch_angle_deg) {
       notch_angle_ = p_.notch_angle_deg ? *p_.notch_angle_deg : (p_.sample.notch == notch_direction::along_sigma_H ? 0.0 : 90.0);
       notch_length_ = p_.notch_diameters * 2 * rbar;
-      auto jp = specimen::notch_joint_params(mat);
-      notch_rep_ = specimen::install_notch(sim_, {.x = centre_.x, .y = centre_.y, .wellbore_radius = r_w_,
-                                                  .length = notch_length_, .angle = notch_angle_},
-                                           jp);
+      const auto jp = specimen::notch_joint_params(mat);
+      const auto install = [&](double angle) {
+        return specimen::install_notch(sim_, {.x = centre_.x, .y = centre_.y, .wellbore_radius = r_w_,
+                                              .length = notch_length_, .angle = angle},
+                                       jp);
+      };
+      notch_rep_ = install(notch_angle_);
       for (double a : p_.extra_notch_angles_deg)   // further notch lines (SPEC R3b notch pairs)
-        notch_rep_.contacts += specimen::install_notch(sim_, {.x = centre_.x, .y = centre_.y, .wellbore_radius = r_w_,
-                                                               .length = notch_length_, .angle = a},
-                                                        jp).contacts;
+        notch_rep_.contacts += install(a).contacts;
     }
     settle_ = specimen::equilibrate(sim_, vessel_, g_, p_.settle_cycles, g_.stress_tolerance, [](const auto&) {});
     sim_.cracks.clear();  // cracks of the confinement / carving are not part of the injection record
