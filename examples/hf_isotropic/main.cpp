@@ -6,6 +6,7 @@
 //
 //   build/examples/hf_isotropic --out DIR [--stresses 0,6.89e6,13.79e6] [--notches 0,45]
 //       [--resolution coarse|spec] [--seed N] [--relaxation w] [--single-notch] [--quiet]
+//       [the other options of common/hf_options.hpp]
 //
 // Notches: SPEC R3b asks for two pairs (0°/90° and ±45°). A notch set a runs with two notch
 // lines through the wellbore (four wings): a and a + 90° (hf_params::extra_notch_angles_deg),
@@ -15,10 +16,13 @@
 // and DIR/breakdown_vs_stress.png (tools/hf_isotropic_plot.py).
 #include <CLI/CLI.hpp>
 
+#include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/experiment/hydraulic_fracture.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
+
+#include "hf_options.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -76,21 +80,14 @@ io::json_value fit_json(const line_fit& f) {
 
 int main(int argc, char** argv) {
   CLI::App app{"SPEC R3b: mortar breakdown pressure against isotropic stress (hydraulic-fracturing tensile strength)"};
-  std::string out, resolution = "coarse";
+  std::string out;
   std::vector<double> stresses{0.0, 6.89e6, 13.79e6}, notches{0.0, 45.0};
-  std::uint64_t seed = 1;
-  double omega = 0.25;  // as examples/hydraulic_fracture (docs/validation.md)
-  double vcap = ex::hf_params{}.volume_change_cap;
-  bool quiet = false, no_void = false, drained = false, single = false;
+  example_hf::hf_options shared;  // options shared with hydraulic_fracture (common/hf_options.hpp)
+  bool quiet = false, single = false;
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--stresses", stresses, "isotropic stresses [Pa]")->delimiter(',');
   app.add_option("--notches", notches, "notch directions [deg] (0: the 0/90 set, 45: the ±45 set)")->delimiter(',');
-  app.add_option("--resolution", resolution, "coarse (default) or spec (R_min 0.3 mm)");
-  app.add_option("--seed", seed, "packing seed");
-  app.add_option("--relaxation", omega, "omega of the relaxed pressure forces, (0, 1] (default 0.25)");
-  app.add_option("--volume-cap", vcap, "|dV|/V booked per flow step, the rest carried (0: none; hydraulic_fracture.hpp)");
-  app.add_flag("--no-cavitation-void", no_void, "plain P >= 0 floor instead of the cavitation void (hydraulic_fracture.hpp)");
-  app.add_flag("--drained-split", drained, "pressure forces frozen during the mechanical sub-steps (before the undrained split; hydraulic_fracture.hpp)");
+  example_hf::add_hf_options(app, shared);
   app.add_flag("--single-notch", single, "one notch line per set (two wings) instead of the pair a, a + 90 deg");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   CLI11_PARSE(app, argc, argv);
@@ -104,40 +101,39 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < notches.size(); ++k)
       for (double s : stresses) {
         const auto t0 = std::chrono::steady_clock::now();
-        ex::hf_params p{.sample = mortar, .seed = seed};
+        ex::hf_params p{.sample = mortar};
         p.sample.name = "mortar_isotropic";
         p.sample.side = 0.15;               // SPEC.md §4 R3b
         p.sample.wellbore_diameter = 0.01;  // SPEC.md §4 R3b
         p.sample.sigma_H = p.sample.sigma_h = s;
         p.notch_angle_deg = notches[k];
         if (!single) p.extra_notch_angles_deg = {notches[k] + 90.0};   // the pair (SPEC R3b)
-        p.r_min = ex::hf_r_min(ex::hf_resolution_by_name(resolution), p.sample.side);
-        p.force_relaxation = omega;
-        p.volume_change_cap = vcap;
-        p.cavitation_void = !no_void;
-        p.undrained_split = !drained;
+        example_hf::apply_hf_options(shared, p);   // after the geometry: R_min follows the side
         ex::hydraulic_fracture hf(p);
         hf.build();
         hf.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
-        // breakdown = maximum wellbore pressure (MODEL.md §9) up to the fracture reaching a side
+        // breakdown = maximum wellbore pressure (MODEL.md §9) up to the fracture reaching a side,
+        // stabilised pressure after it: the stop rule's settings (hydraulic_fracture.hpp, "Stop")
         const auto& rec = hf.records();
         char name[64];
         std::snprintf(name, sizeof name, "run_%.2fMPa_%.0fdeg.csv", s / 1e6, notches[k]);
         io::csv_writer w((fs::path(out) / name).string(), {"time_s", "wellbore_pressure_MPa", "cracks"});
-        double pb = 0, tb = 0;
+        std::vector<double> t{0.0}, P{0.0};
         for (const auto& r : rec) {
           w.row(r.time, r.pressure / 1e6, double(r.cracks));
-          if ((hf.reached_time() < 0 || r.time <= hf.reached_time()) && r.pressure > pb) {
-            pb = r.pressure;
-            tb = r.time;
-          }
+          t.push_back(r.time);
+          P.push_back(r.pressure);
         }
+        const auto ev = hfdem::analysis::find_pressure_events(t, P, hf.pressure_event_settings());
+        const double pb = ev.breakdown_pressure, tb = ev.breakdown_time;
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         io::json_value j = io::json_value::object();
         j["stress_MPa"] = s / 1e6;
         j["notch_deg"] = notches[k];
         j["breakdown_pressure_MPa"] = pb / 1e6;
         j["breakdown_time_s"] = tb;
+        j["stabilised_pressure_MPa"] = ev.stabilised ? io::json_value(ev.stabilised_pressure / 1e6) : io::json_value();
+        j["end_time_s"] = t.back();
         j["cracks"] = double(hf.sim().cracks.events.size());
         j["reached_boundary_time_s"] = hf.reached_time();
         j["particles"] = double(hf.sim().particles.size());
@@ -154,8 +150,8 @@ int main(int argc, char** argv) {
       }
     io::json_value j = io::json_value::object();
     j["series"] = std::string("SPEC R3b: mortar, 15 cm, 1 cm wellbore, isotropic stress, open length 4 cm");
-    j["resolution"] = resolution;
-    j["seed"] = double(seed);
+    j["resolution"] = shared.resolution;
+    j["seed"] = double(shared.seed);
     j["notch_note"] = single ? std::string("one notch line (two wings) per run: 0 deg stands for the 0/90 pair, 45 for +-45")
                              : std::string("two notch lines (four wings) per run: a and a + 90 deg (0/90, and 45/135 = +-45)");
     j["runs"] = runs;

@@ -6,7 +6,13 @@
 //   build/examples/hydraulic_fracture --sample mortar --out DIR [--resolution coarse|spec]
 //       [--aperture DIR/aperture.toml] [--fluid-bulk-modulus Pa] [--mech-steps N] [--seed N]
 //       [--tensile-strength Pa] [--quiet] [--checkpoint-every N|Ts] [--restart DIR/checkpoint.hfdem]
-//       [--stop-after-steps N]
+//       [--stop-after-steps N] [--post-reach-fraction f] [--max-post-reach-fraction f]
+//       [--plateau-fraction f] [--plateau-drift f] (these four, --seed, --resolution, --relaxation,
+//       --volume-cap, --no-cavitation-void, --drained-split: common/hf_options.hpp)
+//
+// The run ends once the wellbore pressure has stabilised after the fracture reached a side
+// (hydraulic_fracture.hpp, "Stop"); summary.json's stop_reason says why it ended, and the
+// stabilised pressure is read with the stop rule's own settings (pressure_event_settings()).
 //
 // --checkpoint-every writes DIR/checkpoint.hfdem (the previous one kept as .prev) every N flow
 // steps or each time the flow clock passes a multiple of T seconds: the whole run
@@ -37,6 +43,7 @@
 #include <hfdem/io/simulation_output.hpp>
 
 #include "checkpointing.hpp"
+#include "hf_options.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -171,16 +178,15 @@ flow::residual_closure::params read_aperture(const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
-  std::string sample = "mortar", out, resolution = "coarse", aperture_file, params_file, every, restart;
+  std::string sample = "mortar", out, aperture_file, params_file, every, restart;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   double c_inj = 0;
-  std::uint64_t seed = 1, mech = 20, vtk_every = 25, stop_after = 0;
-  double pstep = 0.1e6, ufr = 1e-2, omega = 0.25;  // 0.25: sandstone1.2 diverged with 0.5 (docs/validation.md)
-  bool quiet = false, dry = false, no_void = false, drained = false;
-  double vcap = ex::hf_params{}.volume_change_cap;
+  std::uint64_t mech = 20, vtk_every = 25, stop_after = 0;
+  double pstep = 0.1e6, ufr = 1e-2;
+  bool quiet = false, dry = false;
+  example_hf::hf_options shared;  // options shared with hf_isotropic (common/hf_options.hpp)
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
   app.add_option("--out", out, "output directory")->required();
-  app.add_option("--resolution", resolution, "coarse (default) or spec (R_min 0.3 mm)");
   app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
   app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
   app.add_option("--params", params_file, "micro-parameters (material.toml, e.g. calibrate --fit's fitted.toml; default: SPEC §2 row)");
@@ -191,14 +197,10 @@ int main(int argc, char** argv) {
   app.add_option("--tensile-strength", tensile, "T for the classical criteria [Pa] (default: the material's)");
   app.add_option("--mech-steps", mech, "minimum mechanical steps per flow step");
   app.add_option("--ufr", ufr, "network force ratio that ends the mechanical sub-steps");
-  app.add_option("--relaxation", omega, "omega of the relaxed pressure forces, (0, 1] (default 0.25; the library default is 0.5)");
   app.add_option("--pressure-step", pstep, "target wellbore pressure change per flow step [Pa]");
   app.add_option("--vtk-every", vtk_every, "VTK snapshot every N flow steps (0: none)");
-  app.add_option("--seed", seed, "packing seed");
   app.add_flag("--dry-pores", dry, "dry domains are P = 0 sinks until filled (default: saturated at P = 0)");
-  app.add_flag("--no-cavitation-void", no_void, "plain P >= 0 floor instead of the cavitation void (hydraulic_fracture.hpp)");
-  app.add_flag("--drained-split", drained, "pressure forces frozen during the mechanical sub-steps (before the undrained split; hydraulic_fracture.hpp)");
-  app.add_option("--volume-cap", vcap, "|dV|/V booked per flow step, the rest carried (0: none; hydraulic_fracture.hpp)");
+  example_hf::add_hf_options(app, shared);
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_option("--checkpoint-every", every, "write DIR/checkpoint.hfdem every N flow steps, or every T flow seconds (Ts)");
   app.add_option("--restart", restart, "continue from this checkpoint (same options otherwise)");
@@ -206,8 +208,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    ex::hf_params p{.sample = ex::hf_sample_by_name(sample), .seed = seed};
-    p.r_min = rmin > 0 ? rmin : ex::hf_r_min(ex::hf_resolution_by_name(resolution), p.sample.side);
+    ex::hf_params p{.sample = ex::hf_sample_by_name(sample)};
+    example_hf::apply_hf_options(shared, p);
+    if (rmin > 0) p.r_min = rmin;
     p.fluid_bulk_modulus = kf;
     p.injection_compliance = c_inj;
     p.injection_rate = rate;
@@ -215,11 +218,7 @@ int main(int argc, char** argv) {
     p.max_mech_steps = std::max<std::uint64_t>(p.max_mech_steps, 100 * mech);
     p.ufr_tolerance = ufr;
     p.pressure_step = pstep;
-    p.force_relaxation = omega;
     p.dry_pores = dry;
-    p.cavitation_void = !no_void;
-    p.volume_change_cap = vcap;
-    p.undrained_split = !drained;
     if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
     if (!params_file.empty()) p.micro = ex::material_from(ex::read_toml_subset(params_file));
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
@@ -317,21 +316,14 @@ int main(int argc, char** argv) {
       t.push_back(r.time);
       P.push_back(r.pressure);
     }
-    // Initiation and breakdown from the record up to the fracture reaching a side (as
-    // hf_isotropic): after that an unconfined specimen can split and one pore's volume jump in a
-    // step, a spike that is not a breakdown (sandstone2.5, docs/validation.md). The stabilised
-    // pressure is, by definition, read after that time, from the whole record.
-    auto ev = an::find_pressure_events(t, P, {});
-    if (hf.reached_time() >= 0) {
-      const auto n_reach = std::size_t(std::upper_bound(t.begin(), t.end(), hf.reached_time()) - t.begin());
-      if (n_reach >= 3 && n_reach < t.size()) {
-        auto up_to = an::find_pressure_events(std::span<const double>(t).first(n_reach),
-                                              std::span<const double>(P).first(n_reach), {});
-        up_to.stabilised = ev.stabilised;
-        up_to.stabilised_pressure = ev.stabilised_pressure;
-        ev = up_to;
-      }
-    }
+    // Initiation and breakdown from the record up to the fracture reaching a side: after that an
+    // unconfined specimen can split and one pore's volume jump in a step, a spike that is not a
+    // breakdown (sandstone2.5, docs/validation.md). The stabilised pressure from the last
+    // plateau_fraction of the record after that time. These are the settings of the library's
+    // stop rule on the same series (hydraulic_fracture.hpp, "Stop"), so a run that stopped on
+    // the plateau rule reports its plateau here.
+    const an::pressure_event_params ev_settings = hf.pressure_event_settings();
+    const auto ev = an::find_pressure_events(t, P, ev_settings);
     double t_first = std::nan(""), p_first = std::nan("");
     for (const auto& e : hf.sim().cracks.events)
       if (hf.on_wellbore(e.particle_a, e.particle_b)) {
@@ -368,9 +360,9 @@ int main(int argc, char** argv) {
     io::json_value j = io::json_value::object();
     j["sample"] = sample;
     j["material"] = std::string(mat.name);
-    j["resolution"] = rmin > 0 ? std::string("custom") : resolution;
+    j["resolution"] = rmin > 0 ? std::string("custom") : shared.resolution;
     j["r_min_m"] = p.r_min;
-    j["seed"] = double(seed);
+    j["seed"] = double(p.seed);
     j["initiation_pressure_MPa"] = ev.initiation_pressure / 1e6;
     j["initiation_time_s"] = ev.initiation_time;
     j["initiation_before_breakdown"] = ev.initiation_before_breakdown;
@@ -379,6 +371,23 @@ int main(int argc, char** argv) {
     j["breakdown_pressure_MPa"] = ev.breakdown_pressure / 1e6;
     j["breakdown_time_s"] = ev.breakdown_time;
     j["stabilised_pressure_MPa"] = ev.stabilised ? io::json_value(ev.stabilised_pressure / 1e6) : io::json_value();
+    j["stabilised_window_start_s"] = std::isfinite(ev.plateau_window_start) ? io::json_value(ev.plateau_window_start) : io::json_value();
+    j["stabilised_drift_MPa"] = std::isfinite(ev.plateau_drift) ? io::json_value(ev.plateau_drift / 1e6) : io::json_value();
+    j["stabilised_allowed_drift_MPa"] = p.plateau_drift_tolerance * (ev.breakdown_pressure - P[0]) / 1e6;
+    // why the run ended (hydraulic_fracture.hpp, "Stop"), from the record
+    const double t_end = t.back(), t_r = hf.reached_time();
+    std::string stop = "time or flow-step cap before the fracture reached a side";
+    if (t_r >= 0) {
+      if (ev.stabilised && t_end >= t_r * (1 + p.post_reach_fraction)) stop = "stabilised after reaching a side";
+      else if (t_end >= t_r * (1 + p.max_post_reach_fraction)) stop = "post-reach cap (max_post_reach_fraction), not stabilised";
+      else stop = "time or flow-step cap after reaching a side, not stabilised";
+    }
+    j["stop_reason"] = stop;
+    j["post_reach_time_s"] = t_r >= 0 ? io::json_value(t_end - t_r) : io::json_value();
+    j["post_reach_fraction"] = p.post_reach_fraction;
+    j["max_post_reach_fraction"] = p.max_post_reach_fraction;
+    j["plateau_fraction"] = p.plateau_fraction;
+    j["plateau_drift_tolerance"] = p.plateau_drift_tolerance;
     j["initial_slope_MPa_per_s"] = ev.initial_slope / 1e6;
     j["cracks_tensile"] = double(hf.sim().cracks.count(failure_mode::tension));
     j["cracks_shear"] = double(hf.sim().cracks.count(failure_mode::shear));
@@ -468,7 +477,7 @@ int main(int argc, char** argv) {
 
     std::printf("%s (%s, %zu discs): initiation %.3f MPa (first wellbore break %.3f MPa), breakdown %.3f MPa at %.4g s, "
                 "stabilised %.3f MPa, azimuth %.1f deg, cracks %zu T / %zu S, H-W %.2f MPa, H-F %.2f MPa, %.1f s\n",
-                sample.c_str(), resolution.c_str(), hf.sim().particles.size(), ev.initiation_pressure / 1e6,
+                sample.c_str(), shared.resolution.c_str(), hf.sim().particles.size(), ev.initiation_pressure / 1e6,
                 p_first / 1e6, ev.breakdown_pressure / 1e6, ev.breakdown_time,
                 ev.stabilised ? ev.stabilised_pressure / 1e6 : std::nan(""), an::angle_to_reference(geo.axis) * rad2deg,
                 hf.sim().cracks.count(failure_mode::tension), hf.sim().cracks.count(failure_mode::shear), hw / 1e6,

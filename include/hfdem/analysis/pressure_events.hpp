@@ -5,7 +5,11 @@
 /// Works on any (t, P) series; no per-sample tuning. SI units [s, Pa].
 ///
 /// Algorithm (all constants are fields of pressure_event_params):
-/// 1. Breakdown: the first sample where P is maximal (MODEL.md §9: there dP/dt = 0).
+/// 0. Breakdown window: the samples with t <= `breakdown_before_time` (all samples when unset,
+///    NaN; at least 3). Steps 1-5 read only these samples (the smoothed rate too), e.g. the
+///    record up to the fracture reaching a side, so a later spike is not a breakdown.
+/// 1. Breakdown: the first sample of the breakdown window where P is maximal (MODEL.md §9:
+///    there dP/dt = 0).
 /// 2. Ramp start t_s: `ramp_start_time`, or the first sample when unset (NaN). The pressure
 ///    rise is dP = P_b - P(t_s).
 /// 3. Initial linear slope s_0: least-squares slope of P on t from t_s to the first sample where
@@ -14,7 +18,7 @@
 ///    `linearity_tolerance` (relative) of the slope of the first window. s_0 is the slope of the
 ///    last accepted window.
 /// 4. Smoothed rate r(t_i): least-squares slope of P over the samples with |t - t_i| <= w/2
-///    (truncated at the record ends, at least 3 samples), w = `rate_window`, or
+///    (truncated at the ends of the breakdown window, at least 3 samples), w = `rate_window`, or
 ///    `rate_window_fraction` (t_b - t_s) when `rate_window` is 0. The LS slope of a centred
 ///    window is exact for a quadratic, so a uniformly decelerating ramp is not biased.
 /// 5. Initiation: the last time before breakdown at which r crosses `rate_fraction` s_0
@@ -22,9 +26,16 @@
 ///    breakdown sample; linear interpolation between the two samples around the crossing.
 ///    If r is still above the level at the breakdown sample, initiation = breakdown (flag
 ///    `initiation_before_breakdown` false). Always t_s <= initiation time <= breakdown time.
-/// 6. Stabilised pressure: median of P over the last `plateau_fraction` of the record duration,
-///    accepted when that window starts after breakdown and the LS drift over it,
-///    |slope| x window duration, is at most `plateau_drift_tolerance` dP; otherwise NaN.
+/// 6. Stabilised pressure (plateau rule, also stabilised_pressure()): the window is the last
+///    `plateau_fraction` of [t_p, t_end] (t_p = `plateau_start_time`, or the first sample when
+///    unset, NaN; e.g. the time the fracture reached a side, so that only the post-reach record
+///    counts), from its first sample on, over the whole record (also past
+///    `breakdown_before_time`). It is accepted when it starts after the breakdown sample, holds
+///    3 samples or more, dP > 0, and the LS drift over it, |slope| x (t_end - window start), is
+///    at most `plateau_drift_tolerance` dP; the stabilised pressure is then the median of P over
+///    it, otherwise NaN. For an exponential approach P_inf + A exp(-t/tau) the median misses
+///    P_inf by at most drift exp(w / (2 tau)) / (1 - exp(-w / tau)) (w the window duration; the
+///    median of a monotone series is its middle sample).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -49,8 +60,16 @@ struct pressure_event_params {
   double rate_fraction = 0.95;           ///< initiation when r < rate_fraction s_0, (0, 1)
   double plateau_fraction = 0.2;         ///< tail of the record for the stabilised pressure, (0, 1)
   double plateau_drift_tolerance = 0.05; ///< allowed drift over the tail / rise, (0, 1)
+  /// Breakdown and initiation only from the samples with t <= this [s] (step 0), finite, at
+  /// least 3 samples up to it; NaN = the whole record.
+  double breakdown_before_time = std::numeric_limits<double>::quiet_NaN();
+  /// Start t_p of the span whose last plateau_fraction is the stabilised-pressure window [s]
+  /// (step 6), finite, in [t.front(), t.back()]; NaN = the first sample (the whole record).
+  double plateau_start_time = std::numeric_limits<double>::quiet_NaN();
   void validate() const {
     if (!std::isnan(ramp_start_time)) require_finite("ramp_start_time", ramp_start_time);
+    if (!std::isnan(breakdown_before_time)) require_finite("breakdown_before_time", breakdown_before_time);
+    if (!std::isnan(plateau_start_time)) require_finite("plateau_start_time", plateau_start_time);
     require_open("initial_window_fraction", initial_window_fraction, 0.0, 1.0);
     require_open("window_growth_step", window_growth_step, 0.0, 1.0);
     require_open("linearity_tolerance", linearity_tolerance, 0.0, 1.0);
@@ -75,6 +94,18 @@ struct pressure_events {
   double breakdown_pressure = 0.0;    ///< [Pa]
   std::size_t breakdown_index = 0;
   double stabilised_pressure = std::numeric_limits<double>::quiet_NaN();  ///< [Pa], NaN if none
+  bool stabilised = false;
+  double plateau_window_start = std::numeric_limits<double>::quiet_NaN();  ///< first sample of the window [s] (NaN: empty)
+  double plateau_drift = std::numeric_limits<double>::quiet_NaN();  ///< |LS slope| x window duration [Pa] (NaN: < 3 samples)
+};
+
+/// The stabilised-pressure reading of a record (step 6 of the file comment).
+struct plateau_reading {
+  double window_start = std::numeric_limits<double>::quiet_NaN();  ///< first sample of the window [s] (NaN: empty)
+  std::size_t samples = 0;        ///< samples in the window
+  double drift = std::numeric_limits<double>::quiet_NaN();  ///< |LS slope| x window duration [Pa] (NaN: < 3 samples)
+  double allowed_drift = 0.0;     ///< plateau_drift_tolerance x rise [Pa]
+  double pressure = std::numeric_limits<double>::quiet_NaN();  ///< median over the window [Pa], NaN if not stabilised
   bool stabilised = false;
 };
 
@@ -130,6 +161,66 @@ inline std::vector<double> smoothed_rate(std::span<const double> t, const slope_
   }
   return r;
 }
+
+/// Steps 0-2 of the file comment: the breakdown window [0, n_b), breakdown b, ramp start s and
+/// the rise P[b] - P[s] (not checked for sign here).
+struct breakdown_search {
+  std::size_t n_b = 0, b = 0, s = 0;
+  double rise = 0.0;
+};
+inline breakdown_search locate_breakdown(std::span<const double> t, std::span<const double> P,
+                                         const pressure_event_params& params) {
+  breakdown_search r;
+  r.n_b = t.size();
+  if (!std::isnan(params.breakdown_before_time)) {
+    r.n_b = static_cast<std::size_t>(
+        std::upper_bound(t.begin(), t.end(), params.breakdown_before_time) - t.begin());
+    if (r.n_b < 3)
+      throw_invalid("breakdown_before_time", params.breakdown_before_time,
+                    "[t[2], inf): at least 3 samples up to it");
+  }
+  const auto end = P.begin() + static_cast<std::ptrdiff_t>(r.n_b);
+  r.b = static_cast<std::size_t>(std::max_element(P.begin(), end) - P.begin());
+  if (!std::isnan(params.ramp_start_time)) {
+    if (!(params.ramp_start_time >= t.front() && params.ramp_start_time < t[r.b]))
+      throw_invalid("ramp_start_time", params.ramp_start_time, "[t.front(), breakdown time)");
+    r.s = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), params.ramp_start_time) -
+                                   t.begin());
+  }
+  r.rise = P[r.b] - P[r.s];
+  return r;
+}
+
+/// Step 6 of the file comment on the whole record (pre: its prefix sums).
+inline plateau_reading plateau_window(std::span<const double> t, std::span<const double> P,
+                                      const slope_prefix& pre, const breakdown_search& bs,
+                                      const pressure_event_params& params) {
+  const std::size_t n = t.size();
+  double t_p = t.front();
+  if (!std::isnan(params.plateau_start_time)) {
+    if (!(params.plateau_start_time >= t.front() && params.plateau_start_time <= t.back()))
+      throw_invalid("plateau_start_time", params.plateau_start_time, "[t.front(), t.back()]");
+    t_p = params.plateau_start_time;
+  }
+  plateau_reading pr;
+  pr.allowed_drift = params.plateau_drift_tolerance * bs.rise;
+  const double t_tail = t.back() - params.plateau_fraction * (t.back() - t_p);
+  const std::size_t a = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t_tail) - t.begin());
+  pr.samples = n - a;
+  if (a < n) pr.window_start = t[a];
+  if (pr.samples >= 3) pr.drift = std::abs(pre.slope(a, n - 1)) * (t.back() - t[a]);
+  if (a > bs.b && pr.samples >= 3 && bs.rise > 0.0 && pr.drift <= pr.allowed_drift) {
+    std::vector<double> tail(P.begin() + static_cast<std::ptrdiff_t>(a), P.end());
+    const std::size_t m = tail.size() / 2;
+    std::nth_element(tail.begin(), tail.begin() + static_cast<std::ptrdiff_t>(m), tail.end());
+    double med = tail[m];
+    if (tail.size() % 2 == 0)
+      med = 0.5 * (med + *std::max_element(tail.begin(), tail.begin() + static_cast<std::ptrdiff_t>(m)));
+    pr.pressure = med;
+    pr.stabilised = true;
+  }
+  return pr;
+}
 }  // namespace detail
 
 /// \brief Smoothed pressurisation rate dP/dt [Pa/s] at every sample: centred moving
@@ -160,25 +251,16 @@ inline pressure_events find_pressure_events(std::span<const double> t, std::span
                                             const pressure_event_params& params = {}) {
   params.validate();
   detail::require_time_series(t, P);
-  const std::size_t n = t.size();
   pressure_events ev;
 
-  // 1. breakdown = maximum (MODEL.md §9)
-  const std::size_t b = static_cast<std::size_t>(std::max_element(P.begin(), P.end()) - P.begin());
+  // 0.-2. breakdown window, breakdown = maximum (MODEL.md §9), ramp start
+  const detail::breakdown_search bs = detail::locate_breakdown(t, P, params);
+  const std::size_t b = bs.b, s = bs.s;
   ev.breakdown_index = b;
   ev.breakdown_time = t[b];
   ev.breakdown_pressure = P[b];
-
-  // 2. ramp start
-  std::size_t s = 0;
-  if (!std::isnan(params.ramp_start_time)) {
-    if (!(params.ramp_start_time >= t.front() && params.ramp_start_time < t[b]))
-      throw_invalid("ramp_start_time", params.ramp_start_time, "[t.front(), breakdown time)");
-    s = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), params.ramp_start_time) -
-                                 t.begin());
-  }
   ev.ramp_start_time = t[s];
-  const double rise = P[b] - P[s];
+  const double rise = bs.rise;
   if (!(rise > 0.0) || b < s + 2)
     throw_invalid("P (rise from ramp start to the maximum, 3 samples or more)", rise, "(0, inf)");
 
@@ -210,7 +292,7 @@ inline pressure_events find_pressure_events(std::span<const double> t, std::span
   const double width = params.rate_window > 0 ? params.rate_window
                                               : params.rate_window_fraction * (t[b] - t[s]);
   ev.rate_window = width;
-  const std::vector<double> r = detail::smoothed_rate(t, pre, width);
+  const std::vector<double> r = detail::smoothed_rate(t.first(bs.n_b), pre, width);
 
   // 5. initiation: last downward crossing of rate_fraction s0 before breakdown (MODEL.md §9)
   const double level = params.rate_fraction * s0;
@@ -233,23 +315,26 @@ inline pressure_events find_pressure_events(std::span<const double> t, std::span
     ev.initiation_before_breakdown = true;
   }
 
-  // 6. stabilised pressure: median over the tail once the rate is near zero
-  const double t_tail = t.back() - params.plateau_fraction * (t.back() - t.front());
-  const std::size_t a = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t_tail) - t.begin());
-  if (a > b && n - a >= 3) {
-    const double drift = std::abs(pre.slope(a, n - 1)) * (t.back() - t[a]);
-    if (drift <= params.plateau_drift_tolerance * rise) {
-      std::vector<double> tail(P.begin() + static_cast<std::ptrdiff_t>(a), P.end());
-      const std::size_t m = tail.size() / 2;
-      std::nth_element(tail.begin(), tail.begin() + static_cast<std::ptrdiff_t>(m), tail.end());
-      double med = tail[m];
-      if (tail.size() % 2 == 0)
-        med = 0.5 * (med + *std::max_element(tail.begin(), tail.begin() + static_cast<std::ptrdiff_t>(m)));
-      ev.stabilised_pressure = med;
-      ev.stabilised = true;
-    }
-  }
+  // 6. stabilised pressure: median over the tail once the rate is near zero (plateau rule)
+  const plateau_reading pr = detail::plateau_window(t, P, pre, bs, params);
+  ev.stabilised = pr.stabilised;
+  ev.stabilised_pressure = pr.pressure;
+  ev.plateau_window_start = pr.window_start;
+  ev.plateau_drift = pr.drift;
   return ev;
+}
+
+/// \brief The plateau rule alone (steps 0-2 and 6 of the file comment, the same code as
+/// find_pressure_events): whether the record has stabilised after breakdown, and at what
+/// pressure. Unlike find_pressure_events it does not throw for a record without a pressure
+/// rise (reported as not stabilised), so a running experiment can ask it after every step.
+/// \param t sample times [s], strictly increasing; \param P pressure [Pa].
+inline plateau_reading stabilised_pressure(std::span<const double> t, std::span<const double> P,
+                                           const pressure_event_params& params = {}) {
+  params.validate();
+  detail::require_time_series(t, P);
+  const detail::breakdown_search bs = detail::locate_breakdown(t, P, params);
+  return detail::plateau_window(t, P, detail::slope_prefix(t, P), bs, params);
 }
 
 }  // namespace hfdem::analysis

@@ -94,9 +94,16 @@
 ///
 /// Stop: when a crack that broke after the first crack at the hole (wellbore wall or notch tip,
 /// within r_w + notch length + 2 R_max of the centre) lies within `boundary_margin`
-/// R_max of a side of the box (the fracture reached the boundary), the run continues for
-/// `post_reach_fraction` of the elapsed time (the stabilised pressure), or it ends at max_time /
-/// max_flow_steps.
+/// R_max of a side of the box (the fracture reached the boundary, at t_r = reached_time()), the
+/// run continues for at least `post_reach_fraction` t_r and then until the wellbore pressure has
+/// stabilised, at most to (1 + `max_post_reach_fraction`) t_r; or it ends at max_time /
+/// max_flow_steps. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
+/// (analysis::stabilised_pressure, the code find_pressure_events uses) on the series (0, 0),
+/// then (time, pressure) of every record, with pressure_event_settings(): breakdown up to t_r,
+/// window = the last `plateau_fraction` of [t_r, t], LS drift over it at most
+/// `plateau_drift_tolerance` times the rise to the breakdown. The examples read the same series
+/// with the same settings, so a run that stopped on the rule reports that stabilised pressure.
+/// The rule reads only the records and t_r (both checkpointed), so a restart decides alike.
 ///
 /// Checkpoint / restart (issue 3 item 5, docs/outputs.md): save_checkpoint(path, extra) writes
 /// the simulation ("sim.*"), the coupling ("flow.*") and the experiment's own state ("hf.*":
@@ -109,6 +116,7 @@
 /// every flow step at a clean loop boundary, said stop.
 #pragma once
 #include <hfdem/analysis/fracture_metrics.hpp>
+#include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/core/error.hpp>
 #include <hfdem/experiment/hf_specimen.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
@@ -190,7 +198,14 @@ struct hf_params {
   double min_flow_fraction = 1e-3;    ///< smallest dt_f / ramp step [-], > 0
   // stopping
   double boundary_margin = 2.0;       ///< "reached the boundary": crack within this x R_max of a side [-], > 0
-  double post_reach_fraction = 0.5;   ///< continue this fraction of the elapsed time after reaching [-], >= 0
+  double post_reach_fraction = 0.5;   ///< continue at least this fraction of the elapsed time after reaching [-], >= 0
+  /// Stop at the latest this fraction of the elapsed time after reaching, stabilised or not [-],
+  /// >= post_reach_fraction (= post_reach_fraction: the fixed post-reach time of before).
+  double max_post_reach_fraction = 4.0;
+  /// Plateau rule (file comment: stop): window = this fraction of the post-reach time [-], (0, 1).
+  double plateau_fraction = analysis::pressure_event_params{}.plateau_fraction;
+  /// Plateau rule: allowed LS drift over the window / pressure rise to breakdown [-], (0, 1).
+  double plateau_drift_tolerance = analysis::pressure_event_params{}.plateau_drift_tolerance;
   double max_time = 0;                ///< flow time cap [s]; 0 = 20 x the Hubbert-Willis ramp time (T = 5 MPa)
   std::uint64_t max_flow_steps = 20000;  ///< [-], >= 1
 
@@ -233,6 +248,10 @@ struct hf_params {
     require_positive("min_flow_fraction", min_flow_fraction);
     require_positive("boundary_margin", boundary_margin);
     require_non_negative("post_reach_fraction", post_reach_fraction);
+    require_finite("max_post_reach_fraction", max_post_reach_fraction);
+    require_at_least("max_post_reach_fraction", max_post_reach_fraction, post_reach_fraction);
+    require_open("plateau_fraction", plateau_fraction, 0.0, 1.0);
+    require_open("plateau_drift_tolerance", plateau_drift_tolerance, 0.0, 1.0);
     require_non_negative("max_time", max_time);
     require_at_least("max_flow_steps", double(max_flow_steps), 1.0);
     // the notch must end inside the specimen
@@ -370,8 +389,8 @@ class hydraulic_fracture {
     build([](const auto&) {});
   }
 
-  /// \brief Injects until the fracture reached a side and the post-reach time passed (or a
-  /// cap); observer(*this, record) is called after every flow step.
+  /// \brief Injects until the fracture reached a side and the wellbore pressure stabilised after
+  /// it (file comment: stop; or a cap); observer(*this, record) is called after every flow step.
   template <class Observer>
   void inject(Observer&& observer) {
     inject(observer, [](const hydraulic_fracture&) { return false; });
@@ -494,7 +513,9 @@ class hydraulic_fracture {
       }
       if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, first_wb_crack_))
         reached_time_ = rec.time;
-      if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction)) break;
+      if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction) &&
+          (rec.time >= reached_time_ * (1 + p_.max_post_reach_fraction) || pressure_stabilised()))
+        break;   // file comment: stop
       if (rec.time >= t_cap) break;
       // next flow step (file comment)
       const double dp = std::abs(p_new - p_old);
@@ -561,7 +582,7 @@ class hydraulic_fracture {
 
   /// Flow steps done by inject() so far.
   std::uint64_t flow_steps() const { return cursor_.n; }
-  /// Has inject() reached its end (fracture at the boundary plus the post-reach time, or a cap)?
+  /// Has inject() reached its end (fracture at the boundary and then a stable pressure, or a cap)?
   bool finished() const { return cursor_.finished; }
   /// Every parameter that changes the results, as text (stored in checkpoints and compared).
   std::string params_text() const {
@@ -614,6 +635,9 @@ class hydraulic_fracture {
     num("min_flow_fraction", p_.min_flow_fraction);
     num("boundary_margin", p_.boundary_margin);
     num("post_reach_fraction", p_.post_reach_fraction);
+    num("max_post_reach_fraction", p_.max_post_reach_fraction);
+    num("plateau_fraction", p_.plateau_fraction);
+    num("plateau_drift_tolerance", p_.plateau_drift_tolerance);
     num("max_time", p_.max_time);
     num("max_flow_steps", double(p_.max_flow_steps));
     t.pop_back();
@@ -643,6 +667,20 @@ class hydraulic_fracture {
   double ramp_dt() const { return dt_ramp_; }
   /// Flow time when a crack first came within the boundary margin of a side [s] (< 0: never).
   double reached_time() const { return reached_time_; }
+  /// Settings of analysis::find_pressure_events / stabilised_pressure for this run's series
+  /// (0, 0), (time, pressure) of every record, as the stop rule reads it (file comment: stop):
+  /// plateau_fraction and plateau_drift_tolerance of the parameters and, once the fracture
+  /// reached a side, breakdown_before_time = plateau_start_time = reached_time().
+  analysis::pressure_event_params pressure_event_settings() const {
+    analysis::pressure_event_params e{};
+    e.plateau_fraction = p_.plateau_fraction;
+    e.plateau_drift_tolerance = p_.plateau_drift_tolerance;
+    if (reached_time_ >= 0) {
+      e.breakdown_before_time = reached_time_;
+      e.plateau_start_time = reached_time_;
+    }
+    return e;
+  }
   /// Is the crack of persistent parent ids (a, b) on the wellbore wall?
   bool on_wellbore(std::uint32_t a, std::uint32_t b) const { return wb_ids_.count(a) || wb_ids_.count(b); }
 
@@ -841,21 +879,27 @@ class hydraulic_fracture {
     const auto& net = cf.network();
     const auto& st = cf.state();
     const double kf = cf.effective_bulk_modulus();
+    // A wet domain's fluid is undrained until the next flow step; dry, cavitated or
+    // zero-pressure domains hold gas or void, have no fluid stiffness and push with P_r. The
+    // wet set is fixed during the sub-steps, so only wet volumes are recomputed (the others
+    // are not read before the next flow step recomputes all of them): same numbers, less work.
+    wet_domains_.clear();
+    for (std::size_t d = 0; d < applied_.size(); ++d) {
+      applied_[d] = relaxed_[d];
+      if (!st.fixed[d] && st.pressure[d] > 0 && !(void_[d] > 0)) wet_domains_.push_back(d);
+    }
     for (std::uint64_t done = 0; done < n;) {
       const std::uint64_t k = std::min(p_.undrained_interval, n - done);
       sim_.run(k);
       done += k;
-      cf.update_volumes();
+      cf.update_volumes(std::span<const std::size_t>(wet_domains_));
       const auto V = net.volumes();
-      for (std::size_t d = 0; d < applied_.size(); ++d) {
-        // a wet domain's fluid, undrained until the next flow step; dry, cavitated or
-        // zero-pressure domains hold gas or void and have no fluid stiffness
-        const bool wet = !st.fixed[d] && st.pressure[d] > 0 && !(void_[d] > 0);
+      for (std::size_t d : wet_domains_) {
         // the wellbore's storage includes the injection system's compliance C: V_ref / K + C
-        const double k = d == net.wellbore() && p_.injection_compliance > 0
-                             ? 1 / (1 / kf + p_.injection_compliance / v_ref_[d])
-                             : kf;
-        applied_[d] = wet ? undrained_pressure(relaxed_[d], v_ref_[d], V[d], k) : relaxed_[d];
+        const double kd = d == net.wellbore() && p_.injection_compliance > 0
+                              ? 1 / (1 / kf + p_.injection_compliance / v_ref_[d])
+                              : kf;
+        applied_[d] = undrained_pressure(relaxed_[d], v_ref_[d], V[d], kd);
       }
       write_forces(applied_);
     }
@@ -877,6 +921,17 @@ class hydraulic_fracture {
       rec.tip[k] = g.wing[k].tip_distance;
       rec.front[k] = g.wing[k].cracks ? analysis::fluid_front(wet, centre_, g.wing[k].azimuth, 2 * r_max_) : 0.0;
     }
+  }
+  // The plateau rule of the stop (file comment), on the series the examples read.
+  bool pressure_stabilised() const {
+    std::vector<double> t{0.0}, P{0.0};
+    t.reserve(records_.size() + 1);
+    P.reserve(records_.size() + 1);
+    for (const auto& r : records_) {
+      t.push_back(r.time);
+      P.push_back(r.pressure);
+    }
+    return analysis::stabilised_pressure(t, P, pressure_event_settings()).stabilised;
   }
   bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
     const double m = p_.boundary_margin * r_max_;
@@ -908,6 +963,7 @@ class hydraulic_fracture {
   std::vector<double> void_;   ///< cavitation void per domain [m^3] (file comment)
   std::vector<double> v_ref_;  ///< domain volumes at the last flow step [m^3] (undrained split)
   std::vector<double> applied_;  ///< scratch: pressures the undrained split applies [Pa]
+  std::vector<std::size_t> wet_domains_;  ///< scratch: domains the undrained split stiffens
   std::size_t wet_ = 0;
   std::vector<vec<dim2, double>> force_, scratch_;
   analysis::point2 centre_{};

@@ -362,6 +362,13 @@ class coupled_flow {
     check_particles();
     net_.update_volumes(positions(), radii());
   }
+  /// The same for the listed domains only (the others keep their last volumes).
+  void update_volumes(std::span<const std::size_t> domains) {
+    check_particles();
+    const auto x = positions();
+    const auto r = radii();
+    for (std::size_t d : domains) net_.update_volume(d, x, r);
+  }
 
   // ---- stepping -------------------------------------------------------------------------
 
