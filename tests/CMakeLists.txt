@@ -16,6 +16,11 @@ target_precompile_headers(hfdem_test_pch PRIVATE
 target_compile_definitions(hfdem_test_pch PRIVATE
   HFDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HFDEM_PYTHON="${HFDEM_PYTHON}")
 
+# ctest -j2 runs two tests at once on the 2-core CI machine. Two OpenMP threads per test would
+# oversubscribe the cores, and libgomp's spin-waiting then made a coupled run up to 20x slower
+# (docs/performance.md). Tests that compare thread counts set them explicitly.
+set(HFDEM_TEST_ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
 foreach(folder core contact search integrate flow boundary specimen model io analysis)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(_srcs)
@@ -25,7 +30,8 @@ foreach(folder core contact search integrate flow boundary specimen model io ana
     target_compile_definitions(test_${folder} PRIVATE
       HFDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HFDEM_PYTHON="${HFDEM_PYTHON}")
     doctest_discover_tests(test_${folder} TEST_PREFIX "${folder}: "
-      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      PROPERTIES ENVIRONMENT "${HFDEM_TEST_ENVIRONMENT}")
   endif()
 endforeach()
 
@@ -34,3 +40,7 @@ file(GLOB _extra CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
 foreach(f ${_extra})
   include(${f})
 endforeach()
+get_property(_registered DIRECTORY PROPERTY TESTS)
+if(_registered)
+  set_tests_properties(${_registered} PROPERTIES ENVIRONMENT "${HFDEM_TEST_ENVIRONMENT}")
+endif()
