@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   double c_inj = 0;
   std::uint64_t mech = 20, vtk_every = 25, stop_after = 0;
-  double pstep = 0.1e6, ufr = 1e-2;
+  double pstep = hfdem::experiment::hf_params{}.pressure_step, ufr = 1e-2;
   bool quiet = false, dry = false;
   example_hf::hf_options shared;  // options shared with hf_isotropic (common/hf_options.hpp)
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");

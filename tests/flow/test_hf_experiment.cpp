@@ -27,6 +27,7 @@ ex::hf_params small_case(std::uint64_t seed, ex::notch_direction notch) {
   p.seed = seed;
   p.settle_cycles = 1000;
   p.max_time = 200;
+  p.pressure_step = 0.1e6;  // the recorded figures were made at 0.1 MPa (4x faster than the 0.025 MPa default)
   return p;
 }
 

@@ -53,6 +53,7 @@ ex::hf_params small_rig(double compliance) {
   p.settle_cycles = 1000;
   p.max_flow_steps = 12;
   p.injection_compliance = compliance;
+  p.pressure_step = 0.1e6;  // the recorded figures were made at 0.1 MPa (4x faster than the 0.025 MPa default)
   return p;
 }
 

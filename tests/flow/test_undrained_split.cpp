@@ -87,6 +87,7 @@ TEST_CASE("undrained split: a hydraulic_fracture checkpoint restarts bit-identic
   p.r_min = 0.6e-3;
   p.settle_cycles = 1000;
   p.max_flow_steps = 16;
+  p.pressure_step = 0.1e6;  // the recorded figures were made at 0.1 MPa (4x faster than the 0.025 MPa default)
   const auto path = (std::filesystem::temp_directory_path() / "hfdem_test_undrained_split.ckp").string();
   ex::hydraulic_fracture whole(p);
   whole.build();

@@ -188,7 +188,10 @@ struct hf_params {
   std::uint64_t undrained_interval = 1;  ///< mechanical steps between undrained force updates [-], >= 1
   std::uint64_t settle_cycles = 3000; ///< equilibrium cycles after carving the wellbore [-]
   // fluid step
-  double pressure_step = 0.1e6;       ///< target |dP_w| per flow step [Pa], > 0
+  /// Target |dP_w| per flow step [Pa], > 0. 0.025 MPa: halving it moves the coarse breakdown by
+  /// 0.9-1.3 % (four samples) and -3.3 / +1.8 % (sandstone2.7, seeds 1 / 2); at 0.1 MPa halving
+  /// moved it by 4-9 % (docs/validation.md, coupling time-step convergence).
+  double pressure_step = 0.025e6;
   double max_volume_change = 0.05;    ///< |dV|/V per flow step above which dt_f is halved [-], > 0
   bool limit_volume_change = false;   ///< apply the |dV|/V rule (off: see the file comment)
   /// |dV|/V booked per flow step and domain, the rest carried to later steps
