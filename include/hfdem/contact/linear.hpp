@@ -93,7 +93,10 @@ struct linear {
     return {kn * corr(p.dp_nratio), ks * corr(p.dp_sratio), S(0)};
   }
 
-  /// MODEL.md §2.1: Fn = kn U (U > 0), Fs* = Fs - ks dus, |Fs| <= fric Fn.
+  /// MODEL.md §2.1: Fn = kn U (U > 0), Fs* = Fs - ks dus, |Fs| <= fric Fn. Report = false
+  /// skips the reporting-only magnitude `fs` (left 0; the simulation's cycle never reads it);
+  /// force, fn and the state are the same either way.
+  template <bool Report = true>
   static contact_force<D, S> compute(const params& p, state& s, const contact_kinematics<D, S>& k) {
     contact_force<D, S> out;
     if (k.overlap <= 0) {  // separated: the linear part carries nothing and forgets its shear
@@ -123,7 +126,7 @@ struct linear {
     out.fn_damping = fn_d;
     out.fn = fn_el + fn_d;
     const vec<D, S> fs_tot = s.fs + fs_d;
-    out.fs = fs_tot.norm();
+    if constexpr (Report) out.fs = fs_tot.norm();
     out.force = out.fn * k.normal + fs_tot;
     out.slipping = s.slip;
     return out;

@@ -33,16 +33,32 @@ struct linear_parallel_bond {
     return {a.kn + b.kn, a.ks + b.ks, a.krot + b.krot};
   }
 
+  /// Report = false skips the reporting-only shear magnitude `fs` (left 0): the simulation's
+  /// cycle reads force, couple, fn and failure only (same values either way).
+  template <bool Report = true>
   static contact_force<D, S> compute(const params& p, state& s, const contact_kinematics<D, S>& k) {
-    auto out = linear_law::compute(p.contact, s.contact, k);
-    const auto b = bond_law::compute(p.bond, s.bond, k);
+    // the parts' own fs are overwritten below: never computed
+    auto out = linear_law::template compute<false>(p.contact, s.contact, k);
+    const auto b = bond_law::template compute<false>(p.bond, s.bond, k);
     out.force += b.force;
     out.couple = b.couple;
     out.fn += b.fn;
     out.fn_bond = b.fn_bond;
-    out.fs = (out.force - out.force.dot(k.normal) * k.normal).norm();
+    if constexpr (Report) out.fs = (out.force - out.force.dot(k.normal) * k.normal).norm();
     out.failure = b.failure;
     return out;
+  }
+
+  /// True when the pair is apart (overlap <= 0) and unbonded: then compute() would return a
+  /// zero force and couple, no failure, and leave the state as this leaves it (the linear
+  /// part's shear forgotten, no failure flag), so the caller may skip it. False otherwise
+  /// (state untouched).
+  static bool idle(state& s, S overlap) {
+    if (!(overlap <= 0) || s.bond.bonded) return false;
+    s.contact.fs.setZero();  // linear::compute, separated branch
+    s.contact.slip = false;
+    s.bond.broke = failure_mode::none;  // parallel_bond::compute, unbonded branch
+    return true;
   }
 
   static void install(const params& p, state& s, const contact_kinematics<D, S>& k, rng& g) {

@@ -88,7 +88,9 @@ struct parallel_bond {
     return {kn * geo.area, kn / p.pb_kratio * geo.area, kn * geo.inertia};
   }
 
-  /// MODEL.md §3.3–3.5: increments, then tensile check, then shear check.
+  /// MODEL.md §3.3–3.5: increments, then tensile check, then shear check. Report = false
+  /// skips the reporting-only magnitude `fs` (linear_parallel_bond recomputes its own).
+  template <bool Report = true>
   static contact_force<D, S> compute(const params& p, state& s, const contact_kinematics<D, S>& k) {
     contact_force<D, S> out;
     s.broke = failure_mode::none;
@@ -130,7 +132,7 @@ struct parallel_bond {
       return out;
     }
     out.fn = s.fn;
-    out.fs = s.fs.norm();
+    if constexpr (Report) out.fs = s.fs.norm();
     out.force = s.fn * k.normal + s.fs;
     out.couple = s.moment;
     return out;

@@ -28,6 +28,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -64,7 +65,12 @@ struct calibration_params {
   /// UCS: stop at 0.9 x peak (E and nu come from the pre-peak branch, UCS is the peak; no
   /// continuous-loading UCS rose above its peak after this drop, docs/calibration.md).
   stop_params ucs_stop{.post_peak_fraction = 0.9};
-  stop_params biaxial_stop{.post_peak_strain = 0.25};        ///< biaxial: only the peak is needed
+  /// Biaxial: only the peak is needed. Stop once sigma_1 - sigma_3 fell to 0.9 x its peak or the
+  /// strain passed 1.25 x the peak strain. The deepest dip a biaxial curve recovered from (a
+  /// later, higher peak) was 6.9 % (3 seeds x 4 confinements, half size); with 0.9 instead of
+  /// 0.8 all 12 peaks are bit-identical and the loading takes 6 % fewer cycles
+  /// (docs/calibration.md "Quasi-static loading", docs/performance.md "Calibration").
+  stop_params biaxial_stop{.post_peak_fraction = 0.9, .post_peak_strain = 0.25};
   stop_params tension_stop{};
   stop_params brazilian_stop{.post_peak_fraction = 0.95};    ///< the split (brazilian_test.hpp)
   analysis::elastic_fit_params fit{};  ///< E/nu window 20-60 % of the UCS peak; plane convention
@@ -351,8 +357,15 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
     if (ckpt && mark) save_suite();
     if (progress) progress(done, total, what);
   };
-  // Phase 1: one specimen per seed.
-  detail::run_jobs(ns, p.threads, [&](std::size_t s) {
+  // One queue: first the specimen of every seed, then every test on its own copy of its seed's
+  // specimen. A test taken while its specimen is still being made (on another thread: every
+  // genesis job is taken before any test job) waits for it, so no core idles at the end of
+  // the genesis round (5 seeds on 2 threads left one core idle for a whole genesis).
+  std::mutex ready_mx;
+  std::condition_variable ready_cv;
+  std::vector<std::uint8_t> ready(seed_done);
+  bool genesis_failed = false;
+  auto make_specimen = [&](std::size_t s) {
     if (seed_done[s]) return;
     const auto t0 = clock::now();
     auto g = gp;
@@ -366,10 +379,19 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
       });
     report(s, std::chrono::duration<double>(clock::now() - t0).count(), "genesis seed " + std::to_string(g.seed),
            &seed_done[s]);
-  });
-  // Phase 2: every test on its own copy of the seed's specimen.
-  detail::run_jobs(jobs.size(), p.threads, [&](std::size_t j) {
+    {
+      std::lock_guard<std::mutex> lock(ready_mx);
+      ready[s] = 1;
+    }
+    ready_cv.notify_all();
+  };
+  auto run_test = [&](std::size_t j) {
     if (job_done[j]) return;
+    {
+      std::unique_lock<std::mutex> lock(ready_mx);
+      ready_cv.wait(lock, [&] { return ready[jobs[j].seed] != 0 || genesis_failed; });
+      if (genesis_failed) return;  // run_jobs rethrows the genesis error
+    }
     const auto t0 = clock::now();
     const job_t& jb = jobs[j];
     const auto& v = vessels[jb.seed];
@@ -433,6 +455,19 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
       std::error_code ec;  // the suite file now holds the result: the running-test files are stale
       std::filesystem::remove(job_file(j), ec);
       std::filesystem::remove(io::previous_path(job_file(j)), ec);
+    }
+  };
+  detail::run_jobs(ns + jobs.size(), p.threads, [&](std::size_t k) {
+    if (k >= ns) return run_test(k - ns);
+    try {
+      make_specimen(k);
+    } catch (...) {
+      {
+        std::lock_guard<std::mutex> lock(ready_mx);
+        genesis_failed = true;
+      }
+      ready_cv.notify_all();
+      throw;
     }
   });
   std::vector<double> e, nu, e2, nu2, u, t, b, c, f;

@@ -15,7 +15,7 @@ struct local_damping {
   template <class S>
   static S damp(const params& p, S f, S v, S) {
     const S fv = f * v;
-    const S sgn = fv > 0 ? S(1) : (fv < 0 ? S(-1) : S(0));
+    const S sgn = S(fv > 0) - S(fv < 0);  // 1, -1 or 0 without a data-dependent branch
     return f * (S(1) - S(p.alpha) * sgn);
   }
 };

@@ -27,12 +27,23 @@ struct leapfrog {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const std::uint8_t fix = ps.fixity[i];
       const S m = ps.inertial_mass[i];
+      // Scalars in registers, each stored once: the velocity written component by component
+      // and read back as a vector (position update, finiteness test) stalled on store
+      // forwarding. The same floating-point operations in the same order as the plain form
+      // (v += F_damped / m dt; x += v dt), so results are unchanged.
+      S v[D::value], x[D::value];
+      bool finite = true;
       for (int a = 0; a < D::value; ++a) {
-        if (fix & (1u << a)) continue;
-        const S f = Damp::damp(dp, ps.force[i][a] + ps.applied_force[i][a], ps.velocity[i][a], m);
-        ps.velocity[i][a] += f / m * dt;
+        v[a] = ps.velocity[i][a];
+        if (!(fix & (1u << a))) {
+          const S f = Damp::damp(dp, ps.force[i][a] + ps.applied_force[i][a], v[a], m);
+          v[a] += f / m * dt;
+        }
+        x[a] = ps.position[i][a] + v[a] * dt;
+        ps.velocity[i][a] = v[a];
+        ps.position[i][a] = x[a];
+        finite = finite & std::isfinite(x[a]) & std::isfinite(v[a]);
       }
-      ps.position[i] += ps.velocity[i] * dt;
       if (p.rotation && !(fix & fix_rotation)) {
         const S inertia = ps.inertial_moment[i];
         if constexpr (std::is_same_v<D, dim2>) {
@@ -46,9 +57,9 @@ struct leapfrog {
         }
       }
       ps.rotation[i] += ps.spin[i] * dt;
-      bool finite = ps.position[i].allFinite() && ps.velocity[i].allFinite();
-      if constexpr (std::is_same_v<D, dim2>) finite = finite && std::isfinite(ps.spin[i]);
-      else finite = finite && ps.spin[i].allFinite();
+      // non-short-circuit finiteness test (no data-dependent branches in the loop)
+      if constexpr (std::is_same_v<D, dim2>) finite = finite & std::isfinite(ps.spin[i]);
+      else finite = finite & ps.spin[i].allFinite();
       if (!finite && i < bad) bad = i;
     }
     return static_cast<std::size_t>(bad);

@@ -395,15 +395,29 @@ class simulation {
 
   /// Contact kinematics of particles i < j for a step of length step_dt (velocities as now).
   [[gnu::always_inline]] inline kinematics pair_kinematics(std::uint32_t i, std::uint32_t j, S step_dt) const {
+    kinematics k;
+    pair_geometry(i, j, k);
+    pair_motion(i, j, step_dt, k);
+    return k;
+  }
+
+  /// The geometric part of pair_kinematics: normal, overlap and contact point.
+  [[gnu::always_inline]] inline void pair_geometry(std::uint32_t i, std::uint32_t j, kinematics& k) const {
     const vec_t& xa = particles.position[i];
     const vec_t& xb = particles.position[j];
     const S ra = particles.radius[i], rb = particles.radius[j];
-    kinematics k;
     const vec_t d = xb - xa;
     const S dist = d.norm();
     k.normal = dist > 0 ? vec_t(d / dist) : vec_t(vec_t::UnitX());
     k.overlap = ra + rb - dist;
     k.point = xa + (ra - S(0.5) * k.overlap) * k.normal;
+  }
+
+  /// The rest of pair_kinematics (relative motion over step_dt, radii, mass), after pair_geometry.
+  [[gnu::always_inline]] inline void pair_motion(std::uint32_t i, std::uint32_t j, S step_dt, kinematics& k) const {
+    const vec_t& xa = particles.position[i];
+    const vec_t& xb = particles.position[j];
+    const S ra = particles.radius[i], rb = particles.radius[j];
     const vec_t va = particles.velocity[i] + cross(particles.spin[i], vec_t(k.point - xa));
     const vec_t vb = particles.velocity[j] + cross(particles.spin[j], vec_t(k.point - xb));
     const vec_t vc = vb - va;
@@ -419,7 +433,6 @@ class simulation {
     k.dt = step_dt;
     k.thickness = particles.thickness;
     k.wall = false;
-    return k;
   }
 
   /// Kinematics of wall w against particle p (A = wall, B = particle).
@@ -576,8 +589,19 @@ class simulation {
     for (std::ptrdiff_t c = 0; c < nc; ++c) {
       if (contacts.flags[c] & contact_replaced) continue;
       const auto [i, j] = contacts.pair[c];
-      const auto k = pair_kinematics(i, j, dt);
-      const auto f = contact_law::compute(settings.contact, contacts.state[c], k);
+      kinematics k;
+      pair_geometry(i, j, k);
+      if constexpr (requires(typename contact_law::state& st) { { contact_law::idle(st, S(0)) } -> std::same_as<bool>; }) {
+        // A candidate pair that is apart and carries nothing (unbonded, no overlap): the law
+        // updates its state as compute() would and the force is exactly zero, so the relative
+        // motion is not needed (about 1 in 6 pairs of a calibration specimen; same results).
+        if (contact_law::idle(contacts.state[c], k.overlap)) {
+          store(contacts, c, k, contact_force<D, S>{}, particles.position[i], particles.position[j]);
+          continue;
+        }
+      }
+      pair_motion(i, j, dt, k);
+      const auto f = compute_quiet<contact_law>(settings.contact, contacts.state[c], k);
       store(contacts, c, k, f, particles.position[i], particles.position[j]);
       fail = fail || f.failure != failure_mode::none;
     }
@@ -598,7 +622,7 @@ class simulation {
     for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
       const auto [w, p] = wall_contacts.pair[c];
       const auto k = wall_kinematics(w, p, dt);
-      const auto f = wall_law::compute(settings.wall, wall_contacts.state[c], k);
+      const auto f = compute_quiet<wall_law>(settings.wall, wall_contacts.state[c], k);
       wall_contacts.force[c] = f.force;
       wall_contacts.fn[c] = f.fn;
       wall_contacts.moment_b[c] = f.torque_free ? f.couple : rot_t(moment_of(vec_t(k.point - particles.position[p]), f.force) + f.couple);
@@ -607,6 +631,15 @@ class simulation {
       walls[w].contacts += f.fn > 0;
     }
     any_failure_ = fail;
+  }
+
+  /// Law::compute without the reporting-only values (contact_force::fs) when the law offers
+  /// `compute<false>`; the cycle reads only force, couple, fn, failure and torque_free.
+  template <class Law>
+  [[gnu::always_inline]] static inline contact_force<D, S> compute_quiet(const typename Law::params& p,
+                                                                         typename Law::state& s, const kinematics& k) {
+    if constexpr (requires { Law::template compute<false>(p, s, k); }) return Law::template compute<false>(p, s, k);
+    else return Law::compute(p, s, k);
   }
 
   template <class Arr>
@@ -678,8 +711,11 @@ class simulation {
         const std::uint32_t c = code >> 1;
         const bool is_b = code & 1u;
         if (c < nc) {
-          if (is_b) { f += contacts.force[c]; m += contacts.moment_b[c]; }
-          else { f -= contacts.force[c]; m += contacts.moment_a[c]; }
+          // Branch-free on the side: f - F == f + (-1 F) exactly in IEEE arithmetic, and the
+          // moment is picked by address (the side alternates unpredictably along the list).
+          const S sign = is_b ? S(1) : S(-1);
+          f += sign * contacts.force[c];
+          m += (is_b ? contacts.moment_b.data() : contacts.moment_a.data())[c];
         } else {
           const std::uint32_t q = c - nc;
           if (is_b) { f += joints.force[q]; m += joints.moment_b[q]; }
