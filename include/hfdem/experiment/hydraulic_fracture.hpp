@@ -96,8 +96,8 @@
 /// within r_w + notch length + 2 R_max of the centre) lies within `boundary_margin`
 /// R_max of a side of the box (the fracture reached the boundary, at t_r = reached_time()), the
 /// run continues for at least `post_reach_fraction` t_r and then until the wellbore pressure has
-/// stabilised, at most to (1 + `max_post_reach_fraction`) t_r; or it ends at max_time /
-/// max_flow_steps. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
+/// stabilised, at most to (1 + `max_post_reach_fraction`) t_r; or it ends at max_time (only before
+/// reaching: after it the post-reach cap governs) / max_flow_steps. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
 /// (analysis::stabilised_pressure, the code find_pressure_events uses) on the series (0, 0),
 /// then (time, pressure) of every record, with pressure_event_settings(): breakdown up to t_r,
 /// window = the last `plateau_fraction` of [t_r, t], LS drift over it at most
@@ -209,7 +209,7 @@ struct hf_params {
   double plateau_fraction = analysis::pressure_event_params{}.plateau_fraction;
   /// Plateau rule: allowed LS drift over the window / pressure rise to breakdown [-], (0, 1).
   double plateau_drift_tolerance = analysis::pressure_event_params{}.plateau_drift_tolerance;
-  double max_time = 0;                ///< flow time cap [s]; 0 = 20 x the Hubbert-Willis ramp time (T = 5 MPa)
+  double max_time = 0;                ///< flow time cap before the fracture reaches a side [s]; 0 = 20 x the Hubbert-Willis ramp time (T = 5 MPa)
   std::uint64_t max_flow_steps = 20000;  ///< [-], >= 1
 
   double resolved_r_min() const { return r_min > 0 ? r_min : hf_r_min(hf_resolution::coarse, sample.side); }
@@ -519,7 +519,7 @@ class hydraulic_fracture {
       if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction) &&
           (rec.time >= reached_time_ * (1 + p_.max_post_reach_fraction) || pressure_stabilised()))
         break;   // file comment: stop
-      if (rec.time >= t_cap) break;
+      if (reached_time_ < 0 && rec.time >= t_cap) break;   // after reaching, the post-reach cap governs
       // next flow step (file comment)
       const double dp = std::abs(p_new - p_old);
       double next = dp > 0 ? dt * std::clamp(p_.pressure_step / dp, 0.5, 2.0) : 2 * dt;
