@@ -118,12 +118,8 @@ int main(int argc, char** argv) {
         char name[64];
         std::snprintf(name, sizeof name, "run_%.2fMPa_%.0fdeg.csv", s / 1e6, notches[k]);
         io::csv_writer w((fs::path(out) / name).string(), {"time_s", "wellbore_pressure_MPa", "cracks"});
-        std::vector<double> t{0.0}, P{0.0};
-        for (const auto& r : rec) {
-          w.row(r.time, r.pressure / 1e6, double(r.cracks));
-          t.push_back(r.time);
-          P.push_back(r.pressure);
-        }
+        for (const auto& r : rec) w.row(r.time, r.pressure / 1e6, double(r.cracks));
+        const auto [t, P] = hf.pressure_series();
         const auto ev = hfdem::analysis::find_pressure_events(t, P, hf.pressure_event_settings());
         const double pb = ev.breakdown_pressure, tb = ev.breakdown_time;
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

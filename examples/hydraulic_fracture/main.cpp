@@ -311,11 +311,7 @@ int main(int argc, char** argv) {
 
     // ---- measurements (from the recorded series only)
     const auto& rec = hf.records();
-    std::vector<double> t{0.0}, P{0.0};
-    for (const auto& r : rec) {
-      t.push_back(r.time);
-      P.push_back(r.pressure);
-    }
+    const auto [t, P] = hf.pressure_series();
     // Initiation and breakdown from the record up to the fracture reaching a side: after that an
     // unconfined specimen can split and one pore's volume jump in a step, a spike that is not a
     // breakdown (sandstone2.5, docs/validation.md). The stabilised pressure from the last

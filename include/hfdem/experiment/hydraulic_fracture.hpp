@@ -674,6 +674,21 @@ class hydraulic_fracture {
   /// (0, 0), (time, pressure) of every record, as the stop rule reads it (file comment: stop):
   /// plateau_fraction and plateau_drift_tolerance of the parameters and, once the fracture
   /// reached a side, breakdown_before_time = plateau_start_time = reached_time().
+  /// The wellbore-pressure series the stop rule reads and the examples analyse: (0, 0), then
+  /// (time [s], pressure [Pa]) of every record.
+  struct pressure_series_t {
+    std::vector<double> time, pressure;
+  };
+  pressure_series_t pressure_series() const {
+    pressure_series_t s{{0.0}, {0.0}};
+    s.time.reserve(records_.size() + 1);
+    s.pressure.reserve(records_.size() + 1);
+    for (const auto& r : records_) {
+      s.time.push_back(r.time);
+      s.pressure.push_back(r.pressure);
+    }
+    return s;
+  }
   analysis::pressure_event_params pressure_event_settings() const {
     analysis::pressure_event_params e{};
     e.plateau_fraction = p_.plateau_fraction;
@@ -927,14 +942,8 @@ class hydraulic_fracture {
   }
   // The plateau rule of the stop (file comment), on the series the examples read.
   bool pressure_stabilised() const {
-    std::vector<double> t{0.0}, P{0.0};
-    t.reserve(records_.size() + 1);
-    P.reserve(records_.size() + 1);
-    for (const auto& r : records_) {
-      t.push_back(r.time);
-      P.push_back(r.pressure);
-    }
-    return analysis::stabilised_pressure(t, P, pressure_event_settings()).stabilised;
+    const auto s = pressure_series();
+    return analysis::stabilised_pressure(s.time, s.pressure, pressure_event_settings()).stabilised;
   }
   bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
     const double m = p_.boundary_margin * r_max_;
