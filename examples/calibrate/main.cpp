@@ -5,19 +5,23 @@
 // cohesion_MPa, friction_deg), DIR/curves/*.csv (stress–strain records), DIR/mohr.json and
 // PNG pictures (stress–strain curves per test, Mohr circles with the fitted envelope).
 //   calibrate --material mortar --tests tension,ucs,biaxial,brazilian --seeds 5 --out DIR
-//             [--params fitted.toml] [--size-factor f] [--rate r] [--increment de [--hold-ufr u]]
+//             [--params fitted.toml] [--size-factor f] [--rate r] [--biaxial-rate rb]
+//             [--increment de [--hold-ufr u]]
 //             [--threads n] [--plane-strain] [--checkpoint-every N] [--restart DIR/checkpoint.hfdem]
 //             [--stop-after-cycles N] [--crack-free-window]
 //   calibrate --fit --material mortar --out DIR  [--target-file targets.toml] [--params start.toml]
 //             [--max-evaluations 30] [--time-budget 3300] [--search-seeds 2] [--seeds 5]
-//             [--size-factor 0.5] [--rate 3e-7] [--tests ucs,biaxial] [--no-crack-free-window]
+//             [--search-size-factor 0.5] [--search-rate 3e-7] [--size-factor 1] [--rate r]
+//             [--biaxial-rate rb] [--tests ucs,biaxial] [--no-crack-free-window]
 //
 // --fit (issue 5 item 5, experiment/calibration_fit.hpp): searches the micro-parameters (emod
 // with pb_emod tied, kratio with pb_kratio tied, pb_coh, pb_fa, fric; pb_ten when a tensile
 // target is given) on small evaluations (--search-seeds seeds, UCS + biaxial at 10 and 25 MPa)
 // until E, nu, UCS, cohesion, friction angle (and tensile strength if targeted) are within
-// tolerance, then confirms with --seeds seeds, UCS + biaxial at 10/15/20/25 MPa (+ the --tests
-// given). Fit defaults: half size, 3e-7 per cycle, E and nu below the first crack. Writes
+// tolerance, then confirms with the suite itself: --seeds seeds, UCS + biaxial at 10/15/20/25 MPa
+// (+ the --tests given), --size-factor / --rate / --biaxial-rate (default: the SPEC specimen
+// size and the suite's rates). Search defaults: --search-size-factor 0.5, --search-rate 3e-7
+// for every test; E and nu below the first crack. Writes
 // DIR/fit_iterations.csv (every evaluation, as it finishes), DIR/fitted.toml (accepted by
 // --params), and the suite outputs of the confirmation (summary.json with fitted_parameters and
 // fit, curves/, pictures).
@@ -93,7 +97,8 @@ int main(int argc, char** argv) {
   std::string material = "mortar", tests = "tension,ucs,biaxial,brazilian", out = "calibrate_out", params_file;
   std::string target_file;
   unsigned seeds = 5, threads = 2;
-  double size_factor = 1.0, rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
+  double size_factor = 1.0, rate = 0, biaxial_rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
+  double search_size_factor = 0.5, search_rate = 3e-7;
   bool plane_strain = false, quiet = false, fit = false, crack_free = false, no_crack_free = false;
   std::size_t max_evaluations = 30;
   unsigned search_seeds = 2;
@@ -108,7 +113,9 @@ int main(int argc, char** argv) {
   app.add_option("--target-file", target_file, "targets.toml (checked; used by --fit)");
   app.add_option("--size-factor", size_factor, "specimen width and height x this (1 = SPEC size)");
   app.add_option("--rmin", rmin, "smallest radius [m] (default: the material's 0.3 mm)");
-  app.add_option("--rate", rate, "axial strain per cycle (default 1e-7)");
+  app.add_option("--rate", rate, "axial strain per cycle of every test (default: the suite's, 1e-7; biaxial see --biaxial-rate)");
+  app.add_option("--biaxial-rate", biaxial_rate,
+                 "axial strain per cycle of the biaxial tests (default: --rate if given, else the suite's)");
   app.add_option("--increment", increment,
                  "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
@@ -118,6 +125,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-evaluations", max_evaluations, "--fit: search evaluations before the confirmation (default 30)");
   app.add_option("--time-budget", time_budget, "--fit: wall seconds for the whole fit (default 3300)");
   app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)");
+  app.add_option("--search-size-factor", search_size_factor, "--fit: specimen size factor of the search (default 0.5)");
+  app.add_option("--search-rate", search_rate, "--fit: strain per cycle of the search, every test (default 3e-7)");
   app.add_flag("--crack-free-window", crack_free,
                "E and nu from the UCS curve below its first crack (default with --fit)");
   app.add_flag("--no-crack-free-window", no_crack_free,
@@ -129,7 +138,7 @@ int main(int argc, char** argv) {
                  "exit at once (status 3, as if killed) after loading cycle N of a test (restart tests)");
   CLI11_PARSE(app, argc, argv);
   (void)fit_flag;
-  const bool size_given = app.count("--size-factor") > 0, rate_given = app.count("--rate") > 0,
+  const bool rate_given = app.count("--rate") > 0, biaxial_rate_given = app.count("--biaxial-rate") > 0,
              tests_given = app.count("--tests") > 0, material_given = app.count("--material") > 0;
 
   try {
@@ -145,8 +154,6 @@ int main(int argc, char** argv) {
       throw invalid_parameter("hfdem: parameter '--fit' cannot be combined with --checkpoint-every, --restart or "
                               "--stop-after-cycles (a fit is a sequence of short suites)");
     if (fit && !tests_given) tests = "ucs,biaxial";  // the confirmation; the fitted properties add what they need
-    if (fit && !size_given) size_factor = 0.5;
-    if (fit && !rate_given) rate = 3e-7;
     if (crack_free && no_crack_free)
       throw invalid_parameter("hfdem: parameter '--crack-free-window' cannot be combined with --no-crack-free-window");
     if (fit && !no_crack_free) crack_free = true;  // fit default: E and nu of the pre-crack branch
@@ -166,7 +173,15 @@ int main(int argc, char** argv) {
     for (unsigned s = 1; s <= seeds; ++s) p.seeds.push_back(s);
     p.size_factor = size_factor;
     p.r_min = rmin;
-    if (rate > 0) p.loading.strain_rate = rate;
+    if (rate_given) {
+      require_positive("--rate", rate);
+      p.loading.strain_rate = rate;
+      p.biaxial_rate = 0;  // every test at --rate unless --biaxial-rate says otherwise
+    }
+    if (biaxial_rate_given) {
+      require_positive("--biaxial-rate", biaxial_rate);
+      p.biaxial_rate = biaxial_rate;
+    }
     p.loading.increment = increment;
     if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
@@ -194,7 +209,8 @@ int main(int argc, char** argv) {
       ck.options = "calibrate material=" + material + " params=" +
                    (params_file.empty() ? std::string("-") : io::read_file(params_file)) + " tests=" + tests +
                    " seeds=" + std::to_string(seeds) + " size_factor=" + num(size_factor) + " rmin=" + num(rmin) +
-                   " rate=" + num(rate) + " increment=" + num(increment) + " hold_ufr=" + num(hold_ufr);
+                   " rate=" + num(p.loading.strain_rate) + " biaxial_rate=" + num(p.biaxial_loading().strain_rate) +
+                   " increment=" + num(increment) + " hold_ufr=" + num(hold_ufr);
       if (stop_after > 0)
         ck.after_sample = [&](const std::string& what, std::uint64_t cycles) {
           if (cycles < stop_after) return;
@@ -213,8 +229,9 @@ int main(int argc, char** argv) {
         if (!quiet) std::fprintf(stderr, "calibrate %s: [%zu/%zu] %s\n", std::string(mat.name).c_str(), done, total, w.c_str());
       }, ck);
     } else {
-      // Confirmation: the suite options (seeds, size, rate, tests) with the four SPEC confinements;
-      // search: the same with --search-seeds seeds and UCS + biaxial at 10 and 25 MPa.
+      // Confirmation: the suite options (seeds, size, rates, tests) with the four SPEC confinements;
+      // search: --search-seeds seeds, UCS + biaxial at 10 and 25 MPa, --search-size-factor and
+      // --search-rate (every test).
       fp.targets = targets;
       fp.max_evaluations = max_evaluations;
       fp.time_budget = time_budget;
@@ -223,6 +240,10 @@ int main(int argc, char** argv) {
       fp.search.tension = fp.search.brazilian = false;
       fp.search.ucs = fp.search.biaxial = true;
       fp.search.confinements = experiment::default_fit_search_settings().confinements;
+      fp.search.size_factor = search_size_factor;
+      require_positive("--search-rate", search_rate);
+      fp.search.loading.strain_rate = search_rate;
+      fp.search.biaxial_rate = 0;
       if (search_seeds < 1) throw_invalid("--search-seeds", search_seeds, "[1, inf)");
       fp.search.seeds.clear();
       for (unsigned s = 1; s <= search_seeds; ++s) fp.search.seeds.push_back(s);
@@ -249,7 +270,7 @@ int main(int argc, char** argv) {
       std::ostringstream note;
       note << "fitted by calibrate --fit (experiment/calibration_fit.hpp) to the targets of " << targets.material
            << "; confirmed on " << p.seeds.size() << " seeds, size factor " << p.size_factor << ", rate "
-           << p.loading.strain_rate << " per cycle: " << (fitted->accepted ? "accepted" : "NOT accepted") << "\n"
+           << p.loading.strain_rate << " (biaxial " << p.biaxial_loading().strain_rate << ") per cycle: " << (fitted->accepted ? "accepted" : "NOT accepted") << "\n"
            << "confirmed E " << res.young.mean / 1e9 << " GPa, nu " << res.poisson.mean << ", UCS " << res.ucs.mean / 1e6
            << " MPa, c " << res.cohesion.mean / 1e6 << " MPa, phi " << res.friction_angle.mean << " deg";
       std::ofstream(out + "/fitted.toml") << experiment::material_toml(mat, note.str());
@@ -347,6 +368,7 @@ int main(int argc, char** argv) {
     j["seeds"] = seeds_j;
     io::json_value set = io::json_value::object();
     set["strain_rate_per_cycle"] = p.loading.strain_rate;
+    set["biaxial_strain_rate_per_cycle"] = p.biaxial_loading().strain_rate;
     set["elastic_speedup"] = p.loading.elastic_speedup;
     set["increment"] = p.loading.increment;
     set["hold_ufr"] = p.loading.hold_ufr;
@@ -400,6 +422,8 @@ int main(int argc, char** argv) {
       io::json_value cs = io::json_value::object();
       cs["seeds"] = double(p.seeds.size());
       cs["size_factor"] = p.size_factor;
+      cs["strain_rate_per_cycle"] = p.loading.strain_rate;
+      cs["biaxial_strain_rate_per_cycle"] = p.biaxial_loading().strain_rate;
       cs["confinements_MPa"] = io::json_value::array();
       for (double c : p.confinements) cs["confinements_MPa"].push_back(c / 1e6);
       cs["tests"] = tests;

@@ -28,7 +28,9 @@ using test::message_of;
 
 /// Surrogate macro-properties [Pa; -; deg] of a material (no simulation): E ~ emod^0.9 with
 /// stiffness-ratio and bond-modulus terms, nu from the stiffness ratio, strengths from the
-/// bond cohesion and friction angle, phi from pb_fa and fric, tension capped by pb_ten.
+/// bond cohesion and friction angle, phi from pb_fa and fric, tension capped by pb_ten. The
+/// particle friction acts as measured on sandstone 1 (docs/calibration.md): UCS rises much
+/// more than c, E and phi rise, nu falls.
 struct surrogate {
   double ucs_bias = 1, young_bias = 1;  ///< factors applied when the settings have 5 seeds
   mutable std::size_t calls = 0, confirm_calls = 0;
@@ -39,10 +41,10 @@ struct surrogate {
     const double t = std::tan(m.pb_fa * 3.14159265358979323846 / 180);
     calibration_result r;
     r.young.mean = 1.3 * 18e9 * std::pow(m.emod / 18e9, 0.9) * std::pow(m.kratio, -0.15) *
-                   std::pow(m.pb_emod / m.emod, 0.2) * (conf ? young_bias : 1.0);
-    r.poisson.mean = 0.05 + 0.12 * std::log(1 + 2 * m.kratio);
-    r.ucs.mean = 1.5 * m.pb_coh * std::pow(t, -0.15) * (1 + 0.04 * m.fric) * (conf ? ucs_bias : 1.0);
-    r.cohesion.mean = 0.4 * m.pb_coh * std::pow(t, -0.6) * std::exp(-0.1 * m.fric);
+                   std::pow(m.pb_emod / m.emod, 0.2) * std::exp(0.12 * m.fric) * (conf ? young_bias : 1.0);
+    r.poisson.mean = 0.05 + 0.12 * std::log(1 + 2 * m.kratio) - 0.03 * m.fric;
+    r.ucs.mean = 1.5 * m.pb_coh * std::pow(t, -0.15) * std::exp(0.4 * m.fric) * (conf ? ucs_bias : 1.0);
+    r.cohesion.mean = 0.4 * m.pb_coh * std::pow(t, -0.6) * std::exp(0.1 * m.fric);
     r.friction_angle.mean = 33 + 9 * std::log(t) + 4 * m.fric;
     const double cap = 0.5 * m.pb_coh / t;
     r.tensile.mean = 1.0 / (1.0 / m.pb_ten + 1.0 / cap);
@@ -120,11 +122,17 @@ TEST_CASE("calibration fit: a tensile target frees pb_ten and is met too") {
   fit_params p;
   p.targets = hidden_targets(true);
   surrogate s;
-  const auto r = fit_material(specimen::material_by_name("mortar"), p, s);
+  // start with pb_ten 100 MPa, so that the hidden 20 MPa is inside the search range (start / 8 ..
+  // start x 8); from mortar's 1000 MPa it is not, and the fit has to trade pb_coh and pb_fa for it
+  auto start = specimen::material_by_name("mortar");
+  start.pb_ten = 100e6;
+  const auto r = fit_material(start, p, s);
+  MESSAGE("tensile surrogate fit: " << r.search_evaluations << " search evaluations, pb_ten " << r.fitted.pb_ten / 1e6
+                                    << " MPa (hidden 20 MPa)");
   CHECK(r.fitted_property[3]);
   CHECK(r.accepted);
   CHECK(std::abs(r.figures[3] / p.targets.tensile - 1) <= 0.15);
-  CHECK(r.fitted.pb_ten != specimen::material_by_name("mortar").pb_ten);  // moved from 1000 MPa
+  CHECK(r.fitted.pb_ten < 0.5 * start.pb_ten);  // moved towards the hidden 20 MPa
   CHECK(r.search_evaluations < p.max_evaluations);  // converged before the cap
 }
 
@@ -200,6 +208,31 @@ TEST_CASE("calibration fit: fit_iterations.csv has one row per evaluation and fi
                       {back.pb_coh, r.fitted.pb_coh}, {back.pb_fa, r.fitted.pb_fa}, {back.fric, r.fitted.fric},
                       {back.pb_ten, r.fitted.pb_ten}})
     CHECK(a == b);  // exact: shortest round-trip text
+}
+
+TEST_CASE("calibration fit: the default confirmation is the full-size 5-seed suite and its cost is planned from the search") {
+  const calibration_params c = default_fit_confirm_settings(), s = default_fit_search_settings();
+  const calibration_params suite{};
+  CHECK(c.size_factor == 1.0);
+  CHECK(c.seeds.size() == 5);
+  CHECK(c.confinements.size() == 4);
+  CHECK(c.ucs);
+  CHECK(c.biaxial);
+  CHECK(c.loading.strain_rate == suite.loading.strain_rate);
+  CHECK(c.biaxial_loading().strain_rate == suite.biaxial_loading().strain_rate);
+  // cost ~ seeds x area x cycles: doubling the seeds doubles it, size x2 quadruples it, halving
+  // every rate doubles the test part (the genesis part stays)
+  calibration_params two = s;
+  two.seeds = {1, 2, 3, 4};
+  CHECK(suite_cost(two) == doctest::Approx(2 * suite_cost(s)));
+  calibration_params big = s;
+  big.size_factor = 2 * s.size_factor;
+  CHECK(suite_cost(big) == doctest::Approx(4 * suite_cost(s)));
+  calibration_params slow = s;
+  slow.loading.strain_rate = 0.5 * s.loading.strain_rate;
+  CHECK(suite_cost(slow) > 1.8 * suite_cost(s));
+  CHECK(suite_cost(slow) < 2.0 * suite_cost(s));
+  CHECK(suite_cost(c) > 10 * suite_cost(s));  // the confirmation dominates a short fit
 }
 
 TEST_CASE("calibration fit: bad settings name the parameter") {

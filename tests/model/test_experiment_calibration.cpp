@@ -243,6 +243,23 @@ TEST_CASE("experiment: bad parameters name the parameter") {
         std::string::npos);
   CHECK(message_of([] { brazilian_params{.diameter_fraction = 0}.validate(); }).find("diameter_fraction") !=
         std::string::npos);
+  CHECK(message_of([] { calibration_params{.biaxial_rate = -1e-7}.validate(); }).find("biaxial_rate") !=
+        std::string::npos);
+}
+
+TEST_CASE("experiment: the biaxial tests load at biaxial_rate, the others at the suite rate") {
+  calibration_params p;
+  p.loading.strain_rate = 1e-7;
+  p.biaxial_rate = 0;  // follows the suite rate
+  CHECK(p.biaxial_loading().strain_rate == 1e-7);
+  p.biaxial_rate = 2e-7;
+  const loading_params b = p.biaxial_loading();
+  CHECK(b.strain_rate == 2e-7);
+  // only the rate differs: the ramp and the elastic speed-up are the suite's
+  CHECK(b.ramp_steps == p.loading.ramp_steps);
+  CHECK(b.elastic_speedup == p.loading.elastic_speedup);
+  CHECK(b.rate(10000, true) == doctest::Approx(2 * p.loading.rate(10000, true)));
+  CHECK(b.rate(10000, false) == doctest::Approx(2 * p.loading.rate(10000, false)));
 }
 
 TEST_CASE("experiment: target files — good one read, bad ones give clear errors") {

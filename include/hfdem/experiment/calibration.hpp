@@ -71,6 +71,9 @@ struct calibration_params {
   /// 0.8 all 12 peaks are bit-identical and the loading takes 6 % fewer cycles
   /// (docs/calibration.md "Quasi-static loading", docs/performance.md "Calibration").
   stop_params biaxial_stop{.post_peak_fraction = 0.9, .post_peak_strain = 0.25};
+  /// Biaxial platen rate [strain per cycle] >= 0; 0: loading.strain_rate (the other loading
+  /// settings are those of `loading`). See biaxial_loading().
+  double biaxial_rate = 0;
   stop_params tension_stop{};
   stop_params brazilian_stop{.post_peak_fraction = 0.95};    ///< the split (brazilian_test.hpp)
   analysis::elastic_fit_params fit{};  ///< E/nu window 20-60 % of the UCS peak; plane convention
@@ -86,12 +89,20 @@ struct calibration_params {
     require_open("size_factor", size_factor, 0, 10.0 + 1e-12);
     require_non_negative("r_min", r_min);
     loading.validate();
+    require_non_negative("biaxial_rate", biaxial_rate);
+    biaxial_loading().validate();
     ucs_stop.validate();
     biaxial_stop.validate();
     tension_stop.validate();
     brazilian_stop.validate();
     fit.validate();
     if (threads < 1) throw_invalid("threads", 0, "[1, inf)");
+  }
+  /// The loading of the biaxial tests: `loading` with biaxial_rate if that is set.
+  loading_params biaxial_loading() const {
+    loading_params l = loading;
+    if (biaxial_rate > 0) l.strain_rate = biaxial_rate;
+    return l;
   }
 };
 
@@ -440,7 +451,7 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
         break;
       case biaxial:
         r.biaxial[jb.conf] = run_uniaxial(
-            sim, v, {.confinement = p.confinements[jb.conf], .loading = p.loading, .stop = p.biaxial_stop, .equilibrium = g},
+            sim, v, {.confinement = p.confinements[jb.conf], .loading = p.biaxial_loading(), .stop = p.biaxial_stop, .equilibrium = g},
             lc);
         break;
       case brazilian:

@@ -133,13 +133,24 @@ inline calibration_params default_fit_search_settings() {
   return p;
 }
 
-/// Confirmation settings of the default fit: as the search, but seeds 1-5 and the four SPEC
-/// confinements 10/15/20/25 MPa.
+/// Confirmation settings of the default fit: the suite itself (calibration_params defaults:
+/// SPEC specimen size, the suite's rates, seeds 1-5, the four SPEC confinements), UCS and
+/// biaxial; issue 5 asks for the final fit confirmed on full-size specimens with 5 seeds.
 inline calibration_params default_fit_confirm_settings() {
-  calibration_params p = default_fit_search_settings();
-  p.seeds = {1, 2, 3, 4, 5};
-  p.confinements = {10e6, 15e6, 20e6, 25e6};
+  calibration_params p;
+  p.tension = false;
+  p.brazilian = false;
   return p;
+}
+
+/// Relative cost of one suite run with these settings (for the fit's time planning): about
+/// (specimen area) x (loading cycles, ~ 1 / rate) per test, plus the genesis of each seed
+/// (about a quarter of a UCS at 1e-7 per cycle, docs/performance.md "Calibration").
+inline double suite_cost(const calibration_params& c) {
+  const double r = c.loading.strain_rate, rb = c.biaxial_loading().strain_rate;
+  double tests = ((c.ucs ? 1 : 0) + (c.tension ? 0.2 : 0) + (c.brazilian ? 1 : 0)) * 1e-7 / r;
+  if (c.biaxial) tests += double(c.confinements.size()) * 2.5 * 1e-7 / rb;  // confined runs go further
+  return double(c.seeds.size()) * c.size_factor * c.size_factor * (tests + 0.25);
 }
 
 /// Everything a fit needs besides the start material and the evaluator.
@@ -367,9 +378,14 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k) {
       at(P::tensile) = at(P::brazilian) = -0.7;
       break;
     case micro_parameter::fric:
-      at(P::friction_angle) = 0.15;
-      at(P::cohesion) = -0.2;
-      at(P::ucs) = 0.05;
+      // measured (sandstone 1, fric 0.03 -> 0.5 -> 1.0, docs/calibration.md "particle friction
+      // as the lever"), mean slope over fric 0..1: UCS rises much more than c (c/UCS falls),
+      // phi and E rise, nu falls (sliding contacts carry shear)
+      at(P::young) = 0.14;
+      at(P::poisson) = -0.10;
+      at(P::ucs) = 0.5;
+      at(P::cohesion) = 0.12;
+      at(P::friction_angle) = 0.11;
       break;
     case micro_parameter::pb_ten:
       at(P::tensile) = at(P::brazilian) = 0.3;
@@ -518,15 +534,10 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
   double search_seconds = 0;
   std::size_t search_count = 0;
   double confirm_seconds = -1;  // measured time of a confirmation, once known
-  auto jobs_of = [](const calibration_params& c) {
-    const double tests = (c.ucs ? 1 : 0) + (c.tension ? 1 : 0) + (c.brazilian ? 1 : 0) +
-                         (c.biaxial ? double(c.confinements.size()) * 1.3 : 0);  // confined runs are longer
-    return double(c.seeds.size()) * (tests + 0.3);                                 // + genesis
-  };
   auto expected_confirm = [&] {
     if (confirm_seconds >= 0) return confirm_seconds;
     if (search_count == 0) return 0.0;
-    return search_seconds / double(search_count) * jobs_of(confirm) / jobs_of(search);
+    return search_seconds / double(search_count) * suite_cost(confirm) / suite_cost(search);
   };
   auto make_iteration = [&](fit_iteration::phase_t ph, const specimen::material& m, const fit_vector& fig,
                             const fit_vector& off, double secs, double fraction) {
