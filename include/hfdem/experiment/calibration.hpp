@@ -57,8 +57,9 @@ struct calibration_params {
   std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};           ///< packing seeds, >= 1 of them
   double size_factor = 1.0;  ///< specimen width and height x this [-] in (0, 10] (small runs)
   double r_min = 0;          ///< smallest radius [m], >= 0 (0: the material's, SPEC 0.3 mm)
-  /// Platen / grip loading. 1e-7 per cycle with 2x before the first crack (continuous; set
-  /// loading.increment for strain-controlled UCS / biaxial loading with equilibrium holds).
+  /// Platen / grip loading (the biaxial tests at biaxial_rate). 1e-7 per cycle with 2x before
+  /// the first crack (continuous; set loading.increment for strain-controlled UCS / biaxial
+  /// loading with equilibrium holds).
   /// Quasi-static: halving it moves the mean UCS of 3 seeds by -0.9 % (SPEC size), -0.7 % (half
   /// size) and -1.0 % (quarter size, tests/model); docs/calibration.md "Quasi-static loading".
   loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0};
@@ -72,8 +73,11 @@ struct calibration_params {
   /// (docs/calibration.md "Quasi-static loading", docs/performance.md "Calibration").
   stop_params biaxial_stop{.post_peak_fraction = 0.9, .post_peak_strain = 0.25};
   /// Biaxial platen rate [strain per cycle] >= 0; 0: loading.strain_rate (the other loading
-  /// settings are those of `loading`). See biaxial_loading().
-  double biaxial_rate = 0;
+  /// settings are those of `loading`). 2e-7: quasi-static by the criterion at the SPEC
+  /// size (mortar, 5 seeds: halving it to 1e-7 moves the mean peaks at 10/15/20/25 MPa by
+  /// -0.7 / -2.3 / -1.9 / -0.2 %, c by -0.4 %, phi by -0.3 deg; docs/calibration.md) and 46 % fewer
+  /// biaxial cycles, the bulk of the suite.
+  double biaxial_rate = 2e-7;
   stop_params tension_stop{};
   stop_params brazilian_stop{.post_peak_fraction = 0.95};    ///< the split (brazilian_test.hpp)
   analysis::elastic_fit_params fit{};  ///< E/nu window 20-60 % of the UCS peak; plane convention

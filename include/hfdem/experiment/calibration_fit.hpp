@@ -121,7 +121,8 @@ struct fit_free {
 
 /// Search settings of the default fit: half-size specimens, seeds 1 and 2, UCS and biaxial at
 /// 10 and 25 MPa (the line through 0, 10 and 25 MPa gives c and phi within about 2 % / 0.3 deg
-/// of the four-confinement fit, docs/calibration.md), rate 3e-7 per cycle (x2 before the first crack).
+/// of the four-confinement fit, docs/calibration.md), rate 3e-7 per cycle for every test (x2
+/// before the first crack).
 inline calibration_params default_fit_search_settings() {
   calibration_params p;
   p.tension = false;
@@ -130,6 +131,7 @@ inline calibration_params default_fit_search_settings() {
   p.seeds = {1, 2};
   p.size_factor = 0.5;
   p.loading.strain_rate = 3e-7;
+  p.biaxial_rate = 0;  // every test at 3e-7
   return p;
 }
 
