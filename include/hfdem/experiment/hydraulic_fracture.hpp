@@ -670,10 +670,6 @@ class hydraulic_fracture {
   double ramp_dt() const { return dt_ramp_; }
   /// Flow time when a crack first came within the boundary margin of a side [s] (< 0: never).
   double reached_time() const { return reached_time_; }
-  /// Settings of analysis::find_pressure_events / stabilised_pressure for this run's series
-  /// (0, 0), (time, pressure) of every record, as the stop rule reads it (file comment: stop):
-  /// plateau_fraction and plateau_drift_tolerance of the parameters and, once the fracture
-  /// reached a side, breakdown_before_time = plateau_start_time = reached_time().
   /// The wellbore-pressure series the stop rule reads and the examples analyse: (0, 0), then
   /// (time [s], pressure [Pa]) of every record.
   struct pressure_series_t {
@@ -689,6 +685,10 @@ class hydraulic_fracture {
     }
     return s;
   }
+  /// Settings of analysis::find_pressure_events / stabilised_pressure for pressure_series(),
+  /// as the stop rule reads it (file comment: stop):
+  /// plateau_fraction and plateau_drift_tolerance of the parameters and, once the fracture
+  /// reached a side, breakdown_before_time = plateau_start_time = reached_time().
   analysis::pressure_event_params pressure_event_settings() const {
     analysis::pressure_event_params e{};
     e.plateau_fraction = p_.plateau_fraction;
