@@ -6,7 +6,7 @@
 // PNG pictures (stress–strain curves per test, Mohr circles with the fitted envelope).
 //   calibrate --material mortar --tests tension,ucs,biaxial,brazilian --seeds 5 --out DIR
 //             [--params fitted.toml] [--size-factor f] [--rate r] [--biaxial-rate rb]
-//             [--increment de [--hold-ufr u]]
+//             [--cycles-to-peak N] [--increment de [--hold-ufr u]]
 //             [--threads n] [--plane-strain] [--checkpoint-every N] [--restart DIR/checkpoint.hfdem]
 //             [--stop-after-cycles N] [--crack-free-window]
 //   calibrate --fit --material mortar --out DIR  [--target-file targets.toml] [--params start.toml]
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   std::string target_file;
   unsigned seeds = 5, threads = 2;
   double size_factor = 1.0, rate = 0, biaxial_rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
-  double search_size_factor = 0.5, search_rate = 3e-7;
+  double search_size_factor = 0.5, search_rate = 3e-7, cycles_to_peak = 0;
   bool plane_strain = false, quiet = false, fit = false, crack_free = false, no_crack_free = false;
   std::size_t max_evaluations = 30;
   unsigned search_seeds = 2;
@@ -116,6 +116,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate, "axial strain per cycle of every test (default: the suite's, 1e-7; biaxial see --biaxial-rate)");
   app.add_option("--biaxial-rate", biaxial_rate,
                  "axial strain per cycle of the biaxial tests (default: --rate if given, else the suite's)");
+  app.add_option("--cycles-to-peak", cycles_to_peak,
+                 "UCS/biaxial: after the first crack raise the rate so the expected peak strain takes at least N cycles "
+                 "(0: off; default 40000, off when --rate or --biaxial-rate is given)");
   app.add_option("--increment", increment,
                  "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
@@ -182,6 +185,13 @@ int main(int argc, char** argv) {
       require_positive("--biaxial-rate", biaxial_rate);
       p.biaxial_rate = biaxial_rate;
     }
+    // a rate given by hand is the rate of the whole test, unless --cycles-to-peak asks for the scaling
+    if (app.count("--cycles-to-peak") > 0) {
+      require_non_negative("--cycles-to-peak", cycles_to_peak);
+      p.loading.cycles_to_peak = cycles_to_peak;
+    } else if (rate_given || biaxial_rate_given) {
+      p.loading.cycles_to_peak = 0;
+    }
     p.loading.increment = increment;
     if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
@@ -210,7 +220,8 @@ int main(int argc, char** argv) {
                    (params_file.empty() ? std::string("-") : io::read_file(params_file)) + " tests=" + tests +
                    " seeds=" + std::to_string(seeds) + " size_factor=" + num(size_factor) + " rmin=" + num(rmin) +
                    " rate=" + num(p.loading.strain_rate) + " biaxial_rate=" + num(p.biaxial_loading().strain_rate) +
-                   " increment=" + num(increment) + " hold_ufr=" + num(hold_ufr);
+                   " increment=" + num(increment) + " hold_ufr=" + num(hold_ufr) +
+                   " cycles_to_peak=" + num(p.loading.cycles_to_peak);
       if (stop_after > 0)
         ck.after_sample = [&](const std::string& what, std::uint64_t cycles) {
           if (cycles < stop_after) return;
@@ -236,17 +247,8 @@ int main(int argc, char** argv) {
       fp.max_evaluations = max_evaluations;
       fp.time_budget = time_budget;
       fp.confirm = p;
-      fp.search = p;
-      fp.search.tension = fp.search.brazilian = false;
-      fp.search.ucs = fp.search.biaxial = true;
-      fp.search.confinements = experiment::default_fit_search_settings().confinements;
-      fp.search.size_factor = search_size_factor;
       require_positive("--search-rate", search_rate);
-      fp.search.loading.strain_rate = search_rate;
-      fp.search.biaxial_rate = 0;
-      if (search_seeds < 1) throw_invalid("--search-seeds", search_seeds, "[1, inf)");
-      fp.search.seeds.clear();
-      for (unsigned s = 1; s <= search_seeds; ++s) fp.search.seeds.push_back(s);
+      fp.search = experiment::search_settings_from(p, search_size_factor, search_rate, search_seeds);
       fp.confirm.ucs = fp.confirm.biaxial = true;
       experiment::fit_log log(out + "/fit_iterations.csv");
       fitted = experiment::fit_by_simulation(mat, fp, [&](const experiment::fit_iteration& it) {
@@ -264,7 +266,7 @@ int main(int argc, char** argv) {
       log.close();
       res = fitted->confirmation;
       mat = fitted->fitted;
-      p = fp.confirm;
+      p = experiment::expecting(fp.confirm, targets);  // as fit_material ran it (rate factors below)
       p.tension = p.tension || fitted->fitted_property[std::size_t(experiment::fit_property::tensile)];
       p.brazilian = p.brazilian || fitted->fitted_property[std::size_t(experiment::fit_property::brazilian)];
       std::ostringstream note;
@@ -362,6 +364,12 @@ int main(int argc, char** argv) {
       io::json_value bp = io::json_value::array();
       for (const auto& b : r.biaxial) bp.push_back(b.peak_stress / 1e6);
       s["biaxial_peak_MPa"] = bp;
+      // platen rate x this after the first crack (loading_params::cycles_to_peak)
+      if (r.ucs) s["ucs_rate_factor"] = experiment::rate_factor_of(r.ucs->history, p.ucs_test(mat));
+      io::json_value bf = io::json_value::array();
+      for (std::size_t k = 0; k < r.biaxial.size(); ++k)
+        bf.push_back(experiment::rate_factor_of(r.biaxial[k].history, p.biaxial_test(mat, k)));
+      s["biaxial_rate_factor"] = bf;
       s["wall_time_s"] = r.wall_time;
       seeds_j.push_back(s);
     }
@@ -370,6 +378,7 @@ int main(int argc, char** argv) {
     set["strain_rate_per_cycle"] = p.loading.strain_rate;
     set["biaxial_strain_rate_per_cycle"] = p.biaxial_loading().strain_rate;
     set["elastic_speedup"] = p.loading.elastic_speedup;
+    set["cycles_to_peak"] = p.loading.cycles_to_peak;
     set["increment"] = p.loading.increment;
     set["hold_ufr"] = p.loading.hold_ufr;
     set["size_factor"] = p.size_factor;

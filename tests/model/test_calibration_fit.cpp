@@ -235,6 +235,34 @@ TEST_CASE("calibration fit: the default confirmation is the full-size 5-seed sui
   CHECK(suite_cost(c) > 10 * suite_cost(s));  // the confirmation dominates a short fit
 }
 
+TEST_CASE("calibration fit: search settings keep the suite's measuring options and change only size, rate, seeds and tests") {
+  calibration_params suite{};
+  suite.r_min = 0.4e-3;
+  suite.threads = 3;
+  suite.fit.end_before_first_crack = true;
+  suite.loading.increment = 2e-5;
+  suite.ucs_stop.post_peak_fraction = 0.85;
+  const calibration_params s = search_settings_from(suite, 0.7, 4e-7, 3);
+  CHECK(s.r_min == suite.r_min);
+  CHECK(s.threads == 3);
+  CHECK(s.fit.end_before_first_crack);
+  CHECK(s.loading.increment == suite.loading.increment);
+  CHECK(s.ucs_stop.post_peak_fraction == 0.85);
+  CHECK(s.size_factor == 0.7);
+  CHECK(s.loading.strain_rate == 4e-7);
+  CHECK(s.biaxial_loading().strain_rate == 4e-7);  // every test at the search rate
+  CHECK(s.seeds == std::vector<std::uint64_t>{1, 2, 3});
+  CHECK(s.confinements == std::vector<double>{10e6, 25e6});
+  CHECK((s.ucs && s.biaxial && !s.tension && !s.brazilian));
+  // the default search is this rule applied to the suite defaults
+  const calibration_params d = default_fit_search_settings();
+  CHECK(d.size_factor == 0.5);
+  CHECK(d.loading.strain_rate == 3e-7);
+  CHECK(d.seeds == std::vector<std::uint64_t>{1, 2});
+  CHECK(message_of([&] { (void)search_settings_from(suite, 0.7, 4e-7, 0); }).find("search seeds") != std::string::npos);
+  CHECK(message_of([&] { (void)search_settings_from(suite, -1, 4e-7, 2); }).find("size_factor") != std::string::npos);
+}
+
 TEST_CASE("calibration fit: bad settings name the parameter") {
   auto fit = [](fit_params p) {
     return message_of([&] { (void)fit_material(specimen::material_by_name("mortar"), p, surrogate{}); });

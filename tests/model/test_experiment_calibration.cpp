@@ -14,6 +14,7 @@
 #include <hfdem/experiment/uniaxial_test.hpp>
 #include <hfdem/specimen/genesis.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -260,6 +261,98 @@ TEST_CASE("experiment: the biaxial tests load at biaxial_rate, the others at the
   CHECK(b.elastic_speedup == p.loading.elastic_speedup);
   CHECK(b.rate(10000, true) == doctest::Approx(2 * p.loading.rate(10000, true)));
   CHECK(b.rate(10000, false) == doctest::Approx(2 * p.loading.rate(10000, false)));
+}
+
+TEST_CASE("experiment: the peak-strain rate factor follows Hooke's law and its clamps") {
+  const loading_params lp{.strain_rate = 1e-7, .cycles_to_peak = 40000, .max_rate_factor = 3};
+  // expected 200 MPa at a secant modulus of 20 GPa (40 MPa at 2e-3): peak strain 1e-2 against
+  // 40 000 x 1e-7 = 4e-3 -> 2.5
+  CHECK(lp.peak_rate_factor(200e6, 40e6, 2e-3) == doctest::Approx(2.5));
+  CHECK(lp.peak_rate_factor(50e6, 40e6, 2e-3) == 1.0);     // peaks within 40 000 cycles: plain rate
+  CHECK(lp.peak_rate_factor(1000e6, 40e6, 2e-3) == 3.0);   // capped
+  CHECK(lp.peak_rate_factor(0, 40e6, 2e-3) == 1.0);        // unknown peak
+  CHECK(lp.peak_rate_factor(200e6, std::nan(""), 2e-3) == 1.0);
+  CHECK(lp.peak_rate_factor(200e6, -1e6, 2e-3) == 1.0);
+  loading_params off = lp;
+  off.cycles_to_peak = 0;
+  CHECK(off.peak_rate_factor(200e6, 40e6, 2e-3) == 1.0);
+  // halving the rate and doubling cycles_to_peak halves the loaded rate (a rate check)
+  loading_params half = lp;
+  half.strain_rate *= 0.5;
+  half.cycles_to_peak *= 2;
+  CHECK(half.strain_rate * half.peak_rate_factor(200e6, 40e6, 2e-3) ==
+        doctest::Approx(0.5 * lp.strain_rate * lp.peak_rate_factor(200e6, 40e6, 2e-3)));
+  CHECK(message_of([] { loading_params{.cycles_to_peak = -1}.validate(); }).find("cycles_to_peak") != std::string::npos);
+  CHECK(message_of([] { loading_params{.max_rate_factor = 0.5}.validate(); }).find("max_rate_factor") !=
+        std::string::npos);
+}
+
+TEST_CASE("experiment: expected peaks of the rate planning are the Mohr–Coulomb envelope of the targets") {
+  const auto& m = specimen::material_by_name("mortar");
+  calibration_params p;
+  const double pi = 3.14159265358979323846, phi = m.targets.friction_angle.value * pi / 180;
+  const double n = (1 + std::sin(phi)) / (1 - std::sin(phi));  // = tan^2(45 deg + phi / 2)
+  const double c = m.targets.cohesion.value;
+  CHECK(p.expected_peak_deviator(m, 0) == m.targets.ucs.value);  // UCS: the target itself
+  CHECK(p.expected_peak_deviator(m, 10e6) == doctest::Approx(2 * c * std::sqrt(n) + 10e6 * (n - 1)));
+  CHECK(p.ucs_test(m).expected_peak_deviator == m.targets.ucs.value);
+  CHECK(p.biaxial_test(m, 3).confinement == 25e6);
+  CHECK(p.biaxial_test(m, 3).expected_peak_deviator == doctest::Approx(2 * c * std::sqrt(n) + 25e6 * (n - 1)));
+  CHECK(p.biaxial_test(m, 3).loading.strain_rate == p.biaxial_loading().strain_rate);
+  // set values replace the targets; a missing envelope means no planning for the confined tests
+  p.expected.cohesion = 10e6;
+  p.expected.friction_angle = 30;
+  CHECK(p.expected_peak_deviator(m, 10e6) == doctest::Approx(2 * 10e6 * std::sqrt(3.0) + 10e6 * 2));
+  specimen::material bare = m;
+  bare.targets = {};
+  CHECK(calibration_params{}.expected_peak_deviator(bare, 10e6) == 0);
+  CHECK(calibration_params{}.expected_peak_deviator(bare, 0) == 0);
+  calibration_params bad;
+  bad.expected.friction_angle = 95;
+  CHECK(message_of([&] { bad.validate(); }).find("expected.friction_angle") != std::string::npos);
+  bad = {};
+  bad.expected.ucs = -1;
+  CHECK(message_of([&] { bad.validate(); }).find("expected.ucs") != std::string::npos);
+}
+
+// The loading after the first crack: once a recorded sample shows a crack, the platens close
+// at strain_rate x the factor fixed from that sample (quarter-size mortar, 3e-7 per cycle, an
+// expected peak that makes the factor about 2).
+TEST_CASE("experiment: a UCS with the peak-strain scaling loads at the factor it reports after its first crack") {
+  const auto& s = specimen_of(1, 0.25);
+  const single_thread one;
+  auto sim = s.sim;
+  uniaxial_params u{.confinement = 0,
+                    .loading = {.strain_rate = 3e-7, .elastic_speedup = 2.0, .cycles_to_peak = 40000},
+                    .stop = calibration_params{}.ucs_stop,
+                    .equilibrium = s.params,
+                    .expected_peak_deviator = 600e6};
+  const auto r = run_uniaxial(sim, s.vessel, u);
+  REQUIRE(r.reason == stop_reason::post_peak_drop);
+  const auto& h = r.history.samples;
+  std::size_t first = 0;
+  while (first < h.size() && h[first].cracks_tension + h[first].cracks_shear == 0) ++first;
+  REQUIRE(first + 5 < h.size());
+  const double expected_factor = 600e6 * h[first].axial_strain / h[first].axial_stress / (40000 * 3e-7);
+  const double f = rate_factor_of(r.history, u);
+  MESSAGE("first crack at sample " << first << ", factor " << f);
+  CHECK(f == doctest::Approx(std::clamp(expected_factor, 1.0, 3.0)));
+  CHECK(f > 1.2);  // the case tested is a raised rate
+  const double per_sample = double(u.stop.record_interval) * u.loading.strain_rate;
+  std::size_t before = 0, after = 0;
+  for (std::size_t k = 1; k < h.size(); ++k) {
+    const double d = h[k].axial_strain - h[k - 1].axial_strain;
+    if (h[k - 1].step >= u.loading.ramp_steps && k + 1 < first) {  // crack-free, past the ramp: x elastic_speedup
+      CHECK(d == doctest::Approx(2.0 * per_sample).epsilon(1e-5));
+      ++before;
+    }
+    if (k > first) {  // after the sample that fixed the factor
+      CHECK(d == doctest::Approx(f * per_sample).epsilon(1e-5));
+      ++after;
+    }
+  }
+  CHECK(before > 10);
+  CHECK(after > 10);
 }
 
 TEST_CASE("experiment: target files — good one read, bad ones give clear errors") {

@@ -62,7 +62,10 @@ struct calibration_params {
   /// loading with equilibrium holds).
   /// Quasi-static: halving it moves the mean UCS of 3 seeds by -0.9 % (SPEC size), -0.7 % (half
   /// size) and -1.0 % (quarter size, tests/model); docs/calibration.md "Quasi-static loading".
-  loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0};
+  /// UCS and biaxial tests: after the first crack the rate is raised for a rock expected to peak
+  /// beyond 40 000 cycles (loading_params::cycles_to_peak; expected peaks from `expected`): the
+  /// mortar, on which both rates were checked, peaks within them and is loaded as before.
+  loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0, .cycles_to_peak = 40000};
   /// UCS: stop at 0.9 x peak (E and nu come from the pre-peak branch, UCS is the peak; no
   /// continuous-loading UCS rose above its peak after this drop, docs/calibration.md).
   stop_params ucs_stop{.post_peak_fraction = 0.9};
@@ -78,6 +81,13 @@ struct calibration_params {
   /// -0.7 / -2.3 / -1.9 / -0.2 %, c by -0.4 %, phi by -0.3 deg; docs/calibration.md) and 46 % fewer
   /// biaxial cycles, the bulk of the suite.
   double biaxial_rate = 2e-7;
+  /// Strength the rate planning expects (loading_params::cycles_to_peak; never a result): UCS
+  /// [Pa], cohesion [Pa], friction angle [deg]; NaN: the material's real-rock targets.
+  struct expected_strength {
+    double ucs = std::numeric_limits<double>::quiet_NaN();
+    double cohesion = std::numeric_limits<double>::quiet_NaN();
+    double friction_angle = std::numeric_limits<double>::quiet_NaN();
+  } expected{};
   stop_params tension_stop{};
   stop_params brazilian_stop{.post_peak_fraction = 0.95};    ///< the split (brazilian_test.hpp)
   analysis::elastic_fit_params fit{};  ///< E/nu window 20-60 % of the UCS peak; plane convention
@@ -95,6 +105,9 @@ struct calibration_params {
     loading.validate();
     require_non_negative("biaxial_rate", biaxial_rate);
     biaxial_loading().validate();
+    if (!std::isnan(expected.ucs)) require_positive("expected.ucs", expected.ucs);
+    if (!std::isnan(expected.cohesion)) require_positive("expected.cohesion", expected.cohesion);
+    if (!std::isnan(expected.friction_angle)) require_open("expected.friction_angle", expected.friction_angle, 0, 90);
     ucs_stop.validate();
     biaxial_stop.validate();
     tension_stop.validate();
@@ -102,11 +115,36 @@ struct calibration_params {
     fit.validate();
     if (threads < 1) throw_invalid("threads", 0, "[1, inf)");
   }
+  /// \brief sigma_1 - sigma_3 expected at the peak of the test at confinement `sigma3` [Pa] (0:
+  /// UCS) for the rate planning: the Mohr–Coulomb envelope of `expected` (or of m's targets
+  /// where a value is NaN), sigma_1 - sigma_3 = q + sigma_3 (N - 1), N = tan^2(45 deg + phi / 2),
+  /// q = 2 c sqrt(N) (MODEL.md §7), and the target UCS itself at sigma_3 = 0; 0 where the values
+  /// needed are missing or not positive (the plain rate).
+  double expected_peak_deviator(const specimen::material& m, double sigma3) const {
+    auto pick = [](double v, double fallback) { return std::isfinite(v) ? v : fallback; };
+    const double ucs_t = pick(expected.ucs, m.targets.ucs.value);
+    const double c = pick(expected.cohesion, m.targets.cohesion.value);
+    const double phi = pick(expected.friction_angle, m.targets.friction_angle.value);
+    const bool envelope = c > 0 && phi > 0 && phi < 90;
+    constexpr double pi = 3.14159265358979323846;
+    const double t = envelope ? std::tan(pi / 4 + phi * pi / 360) : 0.0;
+    if (!(sigma3 > 0)) return ucs_t > 0 ? ucs_t : (envelope ? 2 * c * t : 0.0);
+    return envelope ? 2 * c * t + sigma3 * (t * t - 1) : 0.0;
+  }
   /// The loading of the biaxial tests: `loading` with biaxial_rate if that is set.
   loading_params biaxial_loading() const {
     loading_params l = loading;
     if (biaxial_rate > 0) l.strain_rate = biaxial_rate;
     return l;
+  }
+  /// The suite's UCS test of material m (the caller sets `equilibrium`).
+  uniaxial_params ucs_test(const specimen::material& m) const {
+    return {.confinement = 0, .loading = loading, .stop = ucs_stop, .expected_peak_deviator = expected_peak_deviator(m, 0)};
+  }
+  /// The suite's biaxial test at confinements[k] of material m (the caller sets `equilibrium`).
+  uniaxial_params biaxial_test(const specimen::material& m, std::size_t k) const {
+    return {.confinement = confinements.at(k), .loading = biaxial_loading(), .stop = biaxial_stop,
+            .expected_peak_deviator = expected_peak_deviator(m, confinements.at(k))};
   }
 };
 
@@ -450,14 +488,18 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
         if (ck.after_sample) ck.after_sample(what, cycles);
       };
     switch (jb.k) {
-      case ucs:
-        r.ucs = run_uniaxial(sim, v, {.confinement = 0, .loading = p.loading, .stop = p.ucs_stop, .equilibrium = g}, lc);
+      case ucs: {
+        uniaxial_params u = p.ucs_test(mat);
+        u.equilibrium = g;
+        r.ucs = run_uniaxial(sim, v, u, lc);
         break;
-      case biaxial:
-        r.biaxial[jb.conf] = run_uniaxial(
-            sim, v, {.confinement = p.confinements[jb.conf], .loading = p.biaxial_loading(), .stop = p.biaxial_stop, .equilibrium = g},
-            lc);
+      }
+      case biaxial: {
+        uniaxial_params u = p.biaxial_test(mat, jb.conf);
+        u.equilibrium = g;
+        r.biaxial[jb.conf] = run_uniaxial(sim, v, u, lc);
         break;
+      }
       case brazilian:
         r.brazilian = run_brazilian(sim, v, {.loading = p.loading, .stop = p.brazilian_stop, .equilibrium = g}, lc);
         break;

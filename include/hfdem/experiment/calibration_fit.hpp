@@ -119,20 +119,32 @@ struct fit_free {
   bool tie_pb_kratio = true;    ///< pb_kratio = kratio x (start ratio); false: its own coordinate
 };
 
-/// Search settings of the default fit: half-size specimens, seeds 1 and 2, UCS and biaxial at
-/// 10 and 25 MPa (the line through 0, 10 and 25 MPa gives c and phi within about 2 % / 0.3 deg
-/// of the four-confinement fit, docs/calibration.md), rate 3e-7 per cycle for every test (x2
-/// before the first crack).
-inline calibration_params default_fit_search_settings() {
-  calibration_params p;
-  p.tension = false;
-  p.brazilian = false;
+/// Search settings derived from the suite's: `suite` with only UCS and biaxial at 10 and 25 MPa
+/// (the line through 0, 10 and 25 MPa gives c and phi within about 2 % / 0.3 deg of the
+/// four-confinement fit, docs/calibration.md), specimens x `size_factor`, every test at `rate`
+/// per cycle (x elastic_speedup before the first crack) and seeds 1 ... `seeds`. Everything else
+/// (r_min, the E/nu window, loading increment, stop rules, threads) is the suite's, so a search
+/// measures the same figures as its confirmation. Validated as calibration_params.
+inline calibration_params search_settings_from(const calibration_params& suite, double size_factor, double rate,
+                                               unsigned seeds) {
+  if (seeds < 1) throw_invalid("search seeds", seeds, "[1, inf)");
+  calibration_params p = suite;
+  p.tension = p.brazilian = false;
+  p.ucs = p.biaxial = true;
   p.confinements = {10e6, 25e6};
-  p.seeds = {1, 2};
-  p.size_factor = 0.5;
-  p.loading.strain_rate = 3e-7;
-  p.biaxial_rate = 0;  // every test at 3e-7
+  p.seeds.clear();
+  for (unsigned s = 1; s <= seeds; ++s) p.seeds.push_back(s);
+  p.size_factor = size_factor;
+  p.loading.strain_rate = rate;
+  p.biaxial_rate = 0;  // every test at `rate`
+  p.validate();
   return p;
+}
+
+/// Search settings of the default fit: the suite defaults searched on half-size specimens,
+/// seeds 1 and 2, rate 3e-7 per cycle for every test.
+inline calibration_params default_fit_search_settings() {
+  return search_settings_from(calibration_params{}, 0.5, 3e-7, 2);
 }
 
 /// Confirmation settings of the default fit: the suite itself (calibration_params defaults:
@@ -143,6 +155,19 @@ inline calibration_params default_fit_confirm_settings() {
   p.tension = false;
   p.brazilian = false;
   return p;
+}
+
+/// `c` whose rate planning (calibration_params::expected, loading_params::cycles_to_peak)
+/// expects the strengths of `t` where `c` leaves them unset (NaN): a fit loads its specimens
+/// for the rock it is fitted to.
+inline calibration_params expecting(calibration_params c, const calibration_targets& t) {
+  auto set = [](double& v, double target) {
+    if (std::isnan(v)) v = target;
+  };
+  set(c.expected.ucs, t.ucs);
+  set(c.expected.cohesion, t.cohesion);
+  set(c.expected.friction_angle, t.friction_angle);
+  return c;
 }
 
 /// Relative cost of one suite run with these settings (for the fit's time planning): about
@@ -470,6 +495,8 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
   calibration_params search = p.search, confirm = p.confirm;
   search.tension = confirm.tension = search.tension || strength_t;
   search.brazilian = confirm.brazilian = search.brazilian || strength_b;
+  search = expecting(search, p.targets);
+  confirm = expecting(confirm, p.targets);
 
   // The parameter map.
   detail::fit_map map;

@@ -152,6 +152,27 @@ struct loading_params {
   std::uint64_t hold_cycles = 20000;   ///< cycle cap of one hold [-], >= 1
   std::uint64_t hold_check = 10;       ///< cycles between force-ratio checks in a hold [-], >= 1
 
+  /// Peak-strain scaling of the rate after the first crack (docs/calibration.md "Rate scaled by
+  /// the expected peak strain") [cycles] >= 0; 0: off. When the test knows the deviator it
+  /// expects at its peak (uniaxial_params::expected_peak_deviator), the rate after the first
+  /// crack is strain_rate x peak_rate_factor(): the platens then need at least this many cycles
+  /// to reach the expected peak strain, as a test peaking at cycles_to_peak x strain_rate does at
+  /// the plain rate. The dynamic overstress relative to the peak stress is ~ rate x (wave transit
+  /// cycles) / peak strain, and the transit takes a material-independent number of cycles in a
+  /// density-scaled run (MODEL.md §1.5, dt ~ sqrt(m / k)), so a soft rock loaded this way is as
+  /// quasi-static as a stiff one at the plain rate.
+  double cycles_to_peak = 0;
+  double max_rate_factor = 3;  ///< cap of peak_rate_factor() [-] >= 1
+
+  /// \brief The rate factor after the first crack: the expected peak strain (the expected
+  /// deviator / the secant modulus deviator / strain at the first recorded sample that shows a
+  /// crack, Hooke's law) over cycles_to_peak x strain_rate, clamped to [1, max_rate_factor];
+  /// 1 when the scaling is off or an input is not positive.
+  double peak_rate_factor(double expected_deviator, double deviator, double strain) const {
+    if (!(cycles_to_peak > 0) || !(expected_deviator > 0) || !(deviator > 0) || !(strain > 0)) return 1.0;
+    const double peak_strain = expected_deviator * strain / deviator;
+    return std::clamp(peak_strain / (cycles_to_peak * strain_rate), 1.0, max_rate_factor);
+  }
   /// True when the loading is strain-controlled with holds (increment > 0).
   bool incremental() const { return increment > 0; }
   /// Rate for this cycle: ramp x (elastic_speedup before the first crack) x strain_rate.
@@ -165,6 +186,8 @@ struct loading_params {
     require_open("hold_ufr", hold_ufr, 0, 1);
     if (hold_cycles < 1) throw_invalid("hold_cycles", double(hold_cycles), "[1, inf)");
     if (hold_check < 1) throw_invalid("hold_check", double(hold_check), "[1, inf)");
+    require_non_negative("cycles_to_peak", cycles_to_peak);
+    require_at_least("max_rate_factor", max_rate_factor, 1.0);
   }
 };
 

@@ -39,9 +39,14 @@ struct uniaxial_params {
   /// Equilibrium settings (tolerances, cycle caps, servo speed cap, R_min) of the confinement
   /// and release stages; r_min must be the specimen's smallest radius.
   specimen::genesis_params equilibrium{};
+  /// sigma_1 - sigma_3 this test is expected to peak at [Pa] >= 0, for the peak-strain scaling
+  /// of the rate (loading_params::cycles_to_peak); 0: unknown, the plain rate. Only the loading
+  /// speed depends on it, never a measured figure directly.
+  double expected_peak_deviator = 0;
 
   void validate() const {
     require_non_negative("confinement", confinement);
+    require_non_negative("expected_peak_deviator", expected_peak_deviator);
     loading.validate();
     stop.validate();
     require_positive("lateral_travel", lateral_travel);
@@ -82,6 +87,19 @@ inline void get_result(const io::archive_reader& r, const std::string& name, uni
   o.cracks_before = std::size_t(v[5]);
   o.steps = std::uint64_t(v[6]);
   o.preparation = r.get_scalar<specimen::stage_report>(name + ".preparation");
+}
+
+/// The platen rate factor after the first crack (loading_params::peak_rate_factor) fixed at
+/// this sample, the first recorded one that shows a crack.
+inline double rate_factor_at(const uniaxial_params& p, const test_sample& s) {
+  return p.loading.peak_rate_factor(p.expected_peak_deviator, s.axial_stress - p.confinement, s.axial_strain);
+}
+/// The rate factor a finished (or running) test with these settings loaded at after its first
+/// crack, read from its record (1 before any crack or without the scaling).
+inline double rate_factor_of(const test_history& h, const uniaxial_params& p) {
+  for (const auto& s : h.samples)
+    if (s.cracks_tension + s.cracks_shear > 0) return rate_factor_at(p, s);
+  return 1.0;
 }
 
 /// \brief Runs a UCS (confinement 0) or biaxial test on the specimen in `vessel` (from
@@ -192,6 +210,16 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
   if (!ck.resume) out.history.add(sample(0));
   out.reason = stop_reason::step_cap;
   const auto& lp = p.loading;
+  // Rate factor after the first crack (loading_params::cycles_to_peak), fixed at the first
+  // recorded sample that shows a crack; a resumed test finds the same sample in its record.
+  double after_crack = 1.0;
+  bool factor_fixed = false;
+  auto fix_factor = [&](const test_sample& s) {
+    if (factor_fixed || s.cracks_tension + s.cracks_shear == 0) return;
+    after_crack = rate_factor_at(p, s);
+    factor_fixed = true;
+  };
+  for (const auto& s : out.history.samples) fix_factor(s);
   auto set_platens = [&](double strain_per_cycle) {
     const double dt = double(sim.dt > 0 ? sim.dt : 1);
     const double vel = 0.5 * h0 * strain_per_cycle / dt;  // each end moves half
@@ -206,7 +234,8 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
     w.put("test.counts", std::vector<std::uint64_t>{k, moving, t0, s0});
   };
   while (k < stop.max_steps) {
-    const double rate = lp.rate(moving, sim.cracks.size() > out.cracks_before);
+    const bool cracked = sim.cracks.size() > out.cracks_before;
+    const double rate = lp.rate(moving, cracked) * (cracked ? after_crack : 1.0);
     if (!lp.incremental()) {
       set_platens(rate);
       sim.step();
@@ -233,6 +262,7 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
       }
     }
     out.history.add(sample(k));
+    fix_factor(out.history.samples.back());
     if (out.history.dropped(stop)) {
       out.reason = stop_reason::post_peak_drop;
       break;
