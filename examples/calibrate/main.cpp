@@ -21,10 +21,15 @@
 // tolerance, then confirms with the suite itself: --seeds seeds, UCS + biaxial at 10/15/20/25 MPa
 // (+ the --tests given), --size-factor / --rate / --biaxial-rate (default: the SPEC specimen
 // size and the suite's rates). Search defaults: --search-size-factor 0.5, --search-rate 3e-7
-// for every test; E and nu below the first crack. Writes
+// for every test (0: the suite's rates, needed for a rate-sensitive rock such as sandstone 1,
+// docs/calibration.md); E and nu below the first crack. Writes
 // DIR/fit_iterations.csv (every evaluation, as it finishes), DIR/fitted.toml (accepted by
 // --params), and the suite outputs of the confirmation (summary.json with fitted_parameters and
 // fit, curves/, pictures).
+// --cycles-to-peak N (off by default): after the first crack a UCS or biaxial test loads faster,
+// by its expected peak strain (from the Mohr–Coulomb targets and the secant modulus at the first
+// crack) / (N x rate), clamped to [1, 3] (loading_params::cycles_to_peak; docs/calibration.md
+// "Rate scaled by the expected peak strain").
 // --crack-free-window: E and nu from the UCS curve below its first crack (window 20-60 % of the
 // peak cut at the crack-free fraction; analysis::elastic_fit_params::end_before_first_crack,
 // applied in experiment::extract_properties). Default: on with --fit (the elastic constants of
@@ -118,7 +123,7 @@ int main(int argc, char** argv) {
                  "axial strain per cycle of the biaxial tests (default: --rate if given, else the suite's)");
   app.add_option("--cycles-to-peak", cycles_to_peak,
                  "UCS/biaxial: after the first crack raise the rate so the expected peak strain takes at least N cycles "
-                 "(0: off; default 40000, off when --rate or --biaxial-rate is given)");
+                 "(0: off, the default; 40000 leaves the mortar's rates as they are)");
   app.add_option("--increment", increment,
                  "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
@@ -129,7 +134,7 @@ int main(int argc, char** argv) {
   app.add_option("--time-budget", time_budget, "--fit: wall seconds for the whole fit (default 3300)");
   app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)");
   app.add_option("--search-size-factor", search_size_factor, "--fit: specimen size factor of the search (default 0.5)");
-  app.add_option("--search-rate", search_rate, "--fit: strain per cycle of the search, every test (default 3e-7)");
+  app.add_option("--search-rate", search_rate, "--fit: strain per cycle of the search, every test (default 3e-7; 0: the suite's rates)");
   app.add_flag("--crack-free-window", crack_free,
                "E and nu from the UCS curve below its first crack (default with --fit)");
   app.add_flag("--no-crack-free-window", no_crack_free,
@@ -185,13 +190,8 @@ int main(int argc, char** argv) {
       require_positive("--biaxial-rate", biaxial_rate);
       p.biaxial_rate = biaxial_rate;
     }
-    // a rate given by hand is the rate of the whole test, unless --cycles-to-peak asks for the scaling
-    if (app.count("--cycles-to-peak") > 0) {
-      require_non_negative("--cycles-to-peak", cycles_to_peak);
-      p.loading.cycles_to_peak = cycles_to_peak;
-    } else if (rate_given || biaxial_rate_given) {
-      p.loading.cycles_to_peak = 0;
-    }
+    require_non_negative("--cycles-to-peak", cycles_to_peak);
+    p.loading.cycles_to_peak = cycles_to_peak;
     p.loading.increment = increment;
     if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
       fp.max_evaluations = max_evaluations;
       fp.time_budget = time_budget;
       fp.confirm = p;
-      require_positive("--search-rate", search_rate);
+      require_non_negative("--search-rate", search_rate);
       fp.search = experiment::search_settings_from(p, search_size_factor, search_rate, search_seeds);
       fp.confirm.ucs = fp.confirm.biaxial = true;
       experiment::fit_log log(out + "/fit_iterations.csv");

@@ -259,6 +259,12 @@ TEST_CASE("calibration fit: search settings keep the suite's measuring options a
   CHECK(d.size_factor == 0.5);
   CHECK(d.loading.strain_rate == 3e-7);
   CHECK(d.seeds == std::vector<std::uint64_t>{1, 2});
+  // rate 0: the suite's rates (UCS and biaxial as the confirmation loads them)
+  const calibration_params q = search_settings_from(suite, 1.0, 0, 2);
+  CHECK(q.loading.strain_rate == suite.loading.strain_rate);
+  CHECK(q.biaxial_loading().strain_rate == suite.biaxial_loading().strain_rate);
+  CHECK(q.loading.cycles_to_peak == suite.loading.cycles_to_peak);
+  CHECK(message_of([&] { (void)search_settings_from(suite, 0.7, -1e-7, 2); }).find("search rate") != std::string::npos);
   CHECK(message_of([&] { (void)search_settings_from(suite, 0.7, 4e-7, 0); }).find("search seeds") != std::string::npos);
   CHECK(message_of([&] { (void)search_settings_from(suite, -1, 4e-7, 2); }).find("size_factor") != std::string::npos);
 }

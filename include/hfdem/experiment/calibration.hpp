@@ -62,10 +62,11 @@ struct calibration_params {
   /// loading with equilibrium holds).
   /// Quasi-static: halving it moves the mean UCS of 3 seeds by -0.9 % (SPEC size), -0.7 % (half
   /// size) and -1.0 % (quarter size, tests/model); docs/calibration.md "Quasi-static loading".
-  /// UCS and biaxial tests: after the first crack the rate is raised for a rock expected to peak
-  /// beyond 40 000 cycles (loading_params::cycles_to_peak; expected peaks from `expected`): the
-  /// mortar, on which both rates were checked, peaks within them and is loaded as before.
-  loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0, .cycles_to_peak = 40000};
+  /// The peak-strain scaling (loading_params::cycles_to_peak, expected peaks from `expected`) is
+  /// off by default: 40 000 leaves every mortar test at its rate (all factors 1 on the session-5
+  /// SPEC-size records) and raises a soft rock's, but it is not yet checked on a rock whose peaks
+  /// are rate-sensitive (sandstone 1 with particle friction, docs/calibration.md).
+  loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0, .cycles_to_peak = 0};
   /// UCS: stop at 0.9 x peak (E and nu come from the pre-peak branch, UCS is the peak; no
   /// continuous-loading UCS rose above its peak after this drop, docs/calibration.md).
   stop_params ucs_stop{.post_peak_fraction = 0.9};

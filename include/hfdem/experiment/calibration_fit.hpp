@@ -122,7 +122,8 @@ struct fit_free {
 /// Search settings derived from the suite's: `suite` with only UCS and biaxial at 10 and 25 MPa
 /// (the line through 0, 10 and 25 MPa gives c and phi within about 2 % / 0.3 deg of the
 /// four-confinement fit, docs/calibration.md), specimens x `size_factor`, every test at `rate`
-/// per cycle (x elastic_speedup before the first crack) and seeds 1 ... `seeds`. Everything else
+/// per cycle (x elastic_speedup before the first crack; rate 0: the suite's rates, UCS at
+/// loading.strain_rate and biaxial at biaxial_rate) and seeds 1 ... `seeds`. Everything else
 /// (r_min, the E/nu window, loading increment, stop rules, threads) is the suite's, so a search
 /// measures the same figures as its confirmation. Validated as calibration_params.
 inline calibration_params search_settings_from(const calibration_params& suite, double size_factor, double rate,
@@ -135,8 +136,11 @@ inline calibration_params search_settings_from(const calibration_params& suite, 
   p.seeds.clear();
   for (unsigned s = 1; s <= seeds; ++s) p.seeds.push_back(s);
   p.size_factor = size_factor;
-  p.loading.strain_rate = rate;
-  p.biaxial_rate = 0;  // every test at `rate`
+  require_non_negative("search rate", rate);
+  if (rate > 0) {
+    p.loading.strain_rate = rate;
+    p.biaxial_rate = 0;  // every test at `rate`
+  }
   p.validate();
   return p;
 }

@@ -164,10 +164,10 @@ struct loading_params {
   double cycles_to_peak = 0;
   double max_rate_factor = 3;  ///< cap of peak_rate_factor() [-] >= 1
 
-  /// \brief The rate factor after the first crack: the expected peak strain (the expected
-  /// deviator / the secant modulus deviator / strain at the first recorded sample that shows a
-  /// crack, Hooke's law) over cycles_to_peak x strain_rate, clamped to [1, max_rate_factor];
-  /// 1 when the scaling is off or an input is not positive.
+  /// \brief The rate factor after the first crack: the expected peak strain over
+  /// cycles_to_peak x strain_rate, clamped to [1, max_rate_factor]; 1 when the scaling is off or
+  /// an input is not positive. Expected peak strain by Hooke's law: expected deviator / secant
+  /// modulus, the secant being deviator / strain at the first recorded sample with a crack.
   double peak_rate_factor(double expected_deviator, double deviator, double strain) const {
     if (!(cycles_to_peak > 0) || !(expected_deviator > 0) || !(deviator > 0) || !(strain > 0)) return 1.0;
     const double peak_strain = expected_deviator * strain / deviator;
