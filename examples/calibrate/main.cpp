@@ -266,9 +266,7 @@ int main(int argc, char** argv) {
       log.close();
       res = fitted->confirmation;
       mat = fitted->fitted;
-      p = experiment::expecting(fp.confirm, targets);  // as fit_material ran it (rate factors below)
-      p.tension = p.tension || fitted->fitted_property[std::size_t(experiment::fit_property::tensile)];
-      p.brazilian = p.brazilian || fitted->fitted_property[std::size_t(experiment::fit_property::brazilian)];
+      p = fitted->confirm_settings;  // as fit_material ran it (tests, rate factors below)
       std::ostringstream note;
       note << "fitted by calibrate --fit (experiment/calibration_fit.hpp) to the targets of " << targets.material
            << "; confirmed on " << p.seeds.size() << " seeds, size factor " << p.size_factor << ", rate "
@@ -421,22 +419,24 @@ int main(int argc, char** argv) {
       fj["search_evaluations"] = double(f.search_evaluations);
       fj["confirmations"] = double(f.confirmations);
       fj["wall_time_s"] = f.wall_time;
-      io::json_value ss = io::json_value::object();
-      ss["seeds"] = double(fp.search.seeds.size());
-      ss["size_factor"] = fp.search.size_factor;
-      ss["confinements_MPa"] = io::json_value::array();
-      for (double c : fp.search.confinements) ss["confinements_MPa"].push_back(c / 1e6);
-      ss["strain_rate_per_cycle"] = fp.search.loading.strain_rate;
-      fj["search_settings"] = ss;
-      io::json_value cs = io::json_value::object();
-      cs["seeds"] = double(p.seeds.size());
-      cs["size_factor"] = p.size_factor;
-      cs["strain_rate_per_cycle"] = p.loading.strain_rate;
-      cs["biaxial_strain_rate_per_cycle"] = p.biaxial_loading().strain_rate;
-      cs["confinements_MPa"] = io::json_value::array();
-      for (double c : p.confinements) cs["confinements_MPa"].push_back(c / 1e6);
-      cs["tests"] = tests;
-      fj["confirm_settings"] = cs;
+      // The settings as fit_material ran them (fit_result::search_settings / confirm_settings).
+      auto settings_json = [](const experiment::calibration_params& q) {
+        io::json_value o = io::json_value::object();
+        o["seeds"] = double(q.seeds.size());
+        o["size_factor"] = q.size_factor;
+        o["strain_rate_per_cycle"] = q.loading.strain_rate;
+        o["biaxial_strain_rate_per_cycle"] = q.biaxial_loading().strain_rate;
+        o["confinements_MPa"] = io::json_value::array();
+        for (double c : q.confinements) o["confinements_MPa"].push_back(c / 1e6);
+        std::string t;
+        for (auto [on, name] : {std::pair{q.tension, "tension"}, std::pair{q.ucs, "ucs"}, std::pair{q.biaxial, "biaxial"},
+                                std::pair{q.brazilian, "brazilian"}})
+          if (on) t += (t.empty() ? "" : ",") + std::string(name);
+        o["tests"] = t;
+        return o;
+      };
+      fj["search_settings"] = settings_json(f.search_settings);
+      fj["confirm_settings"] = settings_json(f.confirm_settings);
       fj["crack_free_window"] = crack_free;
       j["fit"] = fj;
     }

@@ -210,6 +210,43 @@ TEST_CASE("calibration fit: fit_iterations.csv has one row per evaluation and fi
     CHECK(a == b);  // exact: shortest round-trip text
 }
 
+TEST_CASE("calibration fit: the confirmation keeps the tests it was given, a fitted strength adds its test, and the result reports the settings run") {
+  // Regression of session 7: the confirmation took the search's tension flag, so a confirmation
+  // with tension but no tensile target ran without it while the example reported it.
+  for (const bool tensile_target : {false, true}) {
+    CAPTURE(tensile_target);
+    fit_params p;
+    p.targets = hidden_targets(tensile_target);
+    p.confirm.tension = !tensile_target;  // asked for without a target; with a target the fit adds it
+    p.max_evaluations = 3;
+    p.max_confirmations = 1;
+    surrogate s;
+    std::size_t search_with_tension = 0, search_calls = 0, confirm_with_tension = 0, confirm_calls = 0;
+    double confirm_expected_ucs = 0;
+    auto recording = [&](const specimen::material& m, const calibration_params& q) {
+      const bool conf = q.seeds.size() == 5;
+      (conf ? confirm_calls : search_calls) += 1;
+      (conf ? confirm_with_tension : search_with_tension) += q.tension;
+      if (conf) confirm_expected_ucs = q.expected.ucs;
+      return s(m, q);
+    };
+    auto start = specimen::material_by_name("mortar");
+    start.pb_ten = 100e6;
+    const auto r = fit_material(start, p, recording);
+    REQUIRE(confirm_calls == 1);
+    CHECK(confirm_with_tension == 1);                            // kept (no target) or added (target)
+    CHECK(search_with_tension == (tensile_target ? search_calls : 0));  // the search only runs what it fits
+    CHECK(r.confirm_settings.tension);
+    CHECK(r.search_settings.tension == tensile_target);
+    CHECK(r.confirm_settings.seeds.size() == 5);
+    CHECK(r.search_settings.seeds.size() == p.search.seeds.size());
+    // the targets are the expected strengths of the rate planning (calibration_params::expected)
+    CHECK(confirm_expected_ucs == p.targets.ucs);
+    CHECK(r.confirm_settings.expected.ucs == p.targets.ucs);
+    CHECK(r.search_settings.expected.cohesion == p.targets.cohesion);
+  }
+}
+
 TEST_CASE("calibration fit: the default confirmation is the full-size 5-seed suite and its cost is planned from the search") {
   const calibration_params c = default_fit_confirm_settings(), s = default_fit_search_settings();
   const calibration_params suite{};

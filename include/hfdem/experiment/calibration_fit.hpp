@@ -278,6 +278,10 @@ struct fit_result {
   std::size_t confirmations = 0;
   std::string stop_reason;          ///< why the (last) search ended
   double wall_time = 0;             ///< [s]
+  /// The settings the search evaluations and the confirmations ran with: fit_params::search and
+  /// ::confirm with the tests a fitted strength needs (tension, Brazilian) and the targets as the
+  /// expected strengths (expecting()). Report these, not fit_params' own.
+  calibration_params search_settings, confirm_settings;
 };
 
 /// Observer called after every evaluation (e.g. fit_log::write).
@@ -496,11 +500,15 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
   }
   const bool strength_t = out.fitted_property[std::size_t(fit_property::tensile)];
   const bool strength_b = out.fitted_property[std::size_t(fit_property::brazilian)];
-  calibration_params search = p.search, confirm = p.confirm;
-  search.tension = confirm.tension = search.tension || strength_t;
-  search.brazilian = confirm.brazilian = search.brazilian || strength_b;
-  search = expecting(search, p.targets);
-  confirm = expecting(confirm, p.targets);
+  // A fitted strength needs its test in both; a test the caller asked for stays in (before
+  // session 7 the confirmation took the search's flag and dropped e.g. --tests tension).
+  calibration_params search = expecting(p.search, p.targets), confirm = expecting(p.confirm, p.targets);
+  search.tension = search.tension || strength_t;
+  confirm.tension = confirm.tension || strength_t;
+  search.brazilian = search.brazilian || strength_b;
+  confirm.brazilian = confirm.brazilian || strength_b;
+  out.search_settings = search;
+  out.confirm_settings = confirm;
 
   // The parameter map.
   detail::fit_map map;
