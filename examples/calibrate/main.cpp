@@ -12,11 +12,11 @@
 //   calibrate --fit --material mortar --out DIR  [--target-file targets.toml] [--params start.toml]
 //             [--max-evaluations 30] [--time-budget 3300] [--search-seeds 2] [--seeds 5]
 //             [--search-size-factor 0.5] [--search-rate 3e-7] [--size-factor 1] [--rate r]
-//             [--biaxial-rate rb] [--tests ucs,biaxial] [--no-crack-free-window]
+//             [--biaxial-rate rb] [--tests ucs,biaxial] [--no-crack-free-window] [--free-pb-ten]
 //
 // --fit (issue 5 item 5, experiment/calibration_fit.hpp): searches the micro-parameters (emod
 // with pb_emod tied, kratio with pb_kratio tied, pb_coh, pb_fa, fric; pb_ten when a tensile
-// target is given) on small evaluations (--search-seeds seeds, UCS + biaxial at 10 and 25 MPa)
+// target is given or with --free-pb-ten) on small evaluations (--search-seeds seeds, UCS + biaxial at 10 and 25 MPa)
 // until E, nu, UCS, cohesion, friction angle (and tensile strength if targeted) are within
 // tolerance, then confirms with the suite itself: --seeds seeds, UCS + biaxial at 10/15/20/25 MPa
 // (+ the --tests given), --size-factor / --rate / --biaxial-rate (default: the SPEC specimen
@@ -135,6 +135,8 @@ int main(int argc, char** argv) {
   app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)");
   app.add_option("--search-size-factor", search_size_factor, "--fit: specimen size factor of the search (default 0.5)");
   app.add_option("--search-rate", search_rate, "--fit: strain per cycle of the search, every test (default 3e-7; 0: the suite's rates)");
+  bool free_pb_ten = false;
+  app.add_flag("--free-pb-ten", free_pb_ten, "--fit: search pb_ten even without a tensile target (a finite pb_ten lowers phi and straightens the envelope)");
   app.add_flag("--crack-free-window", crack_free,
                "E and nu from the UCS curve below its first crack (default with --fit)");
   app.add_flag("--no-crack-free-window", no_crack_free,
@@ -245,6 +247,7 @@ int main(int argc, char** argv) {
       // --search-rate (every test).
       fp.targets = targets;
       fp.max_evaluations = max_evaluations;
+      fp.free.pb_ten_always = free_pb_ten;
       fp.time_budget = time_budget;
       fp.confirm = p;
       require_non_negative("--search-rate", search_rate);

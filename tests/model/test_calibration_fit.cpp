@@ -247,6 +247,26 @@ TEST_CASE("calibration fit: the confirmation keeps the tests it was given, a fit
   }
 }
 
+TEST_CASE("calibration fit: pb_ten is searched without a tensile target only with pb_ten_always") {
+  for (const bool always : {false, true}) {
+    CAPTURE(always);
+    fit_params p;
+    p.targets = hidden_targets(false);
+    p.free.pb_ten_always = always;
+    p.max_evaluations = 4;
+    p.max_confirmations = 1;
+    auto start = specimen::material_by_name("mortar");
+    start.pb_ten = 100e6;
+    const auto r = fit_material(start, p, surrogate{});
+    std::size_t moved = 0;
+    for (const auto& it : r.iterations) moved += it.micro.pb_ten != start.pb_ten;
+    if (always) CHECK(moved > 0);  // the prior of a finite pb_ten moves it in the first guess already
+    else CHECK(moved == 0);
+    // within the search range start / 8 ... start x 8
+    for (const auto& it : r.iterations) CHECK(it.micro.pb_ten >= start.pb_ten / p.range_factor * (1 - 1e-12));
+  }
+}
+
 TEST_CASE("calibration fit: the default confirmation is the full-size 5-seed suite and its cost is planned from the search") {
   const calibration_params c = default_fit_confirm_settings(), s = default_fit_search_settings();
   const calibration_params suite{};

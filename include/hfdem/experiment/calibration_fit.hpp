@@ -114,7 +114,10 @@ struct fit_free {
   bool pb_coh = true;
   bool pb_fa = true;
   bool fric = true;
-  bool pb_ten = true;           ///< only when a tensile or Brazilian target is fitted
+  bool pb_ten = true;           ///< only when a tensile or Brazilian target is fitted, or with pb_ten_always
+  /// pb_ten free without a tensile/Brazilian target too: a finite bond tensile strength lowers
+  /// phi and straightens the Mohr-Coulomb envelope (sandstone 1, docs/calibration.md session 7).
+  bool pb_ten_always = false;
   bool tie_pb_emod = true;      ///< pb_emod = emod x (start pb_emod / start emod); false: its own coordinate
   bool tie_pb_kratio = true;    ///< pb_kratio = kratio x (start ratio); false: its own coordinate
 };
@@ -388,7 +391,7 @@ struct fit_map {
 /// Prior sensitivity d rho_k / d x_j of the known scalings (docs/calibration.md "Automatic
 /// calibration"): E ~ emod, nu rises with kratio, strengths ~ pb_coh, the cap of the tensile
 /// bond strength c/tan(phi_b) falls with pb_fa, phi rises with pb_fa and fric.
-inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k) {
+inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool pb_ten_finite = false) {
   using P = fit_property;
   fit_vector c{};
   auto at = [&](P p) -> double& { return c[std::size_t(p)]; };
@@ -423,6 +426,15 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k) {
       at(P::friction_angle) = 0.11;
       break;
     case micro_parameter::pb_ten:
+      if (pb_ten_finite) {
+        // measured where tensile breaks shape the envelope (sandstone 1, pb_rmul 1.3, pb_ten
+        // 25 -> 40 -> 1000 MPa, docs/calibration.md session 7): mean slopes over that range
+        at(P::ucs) = 0.35;
+        at(P::cohesion) = 0.25;
+        at(P::friction_angle) = 0.12;
+        at(P::tensile) = at(P::brazilian) = 0.6;
+        break;
+      }
       at(P::tensile) = at(P::brazilian) = 0.3;
       at(P::ucs) = 0.05;
       break;
@@ -533,11 +545,12 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
                           std::log(std::tan(p.pb_fa_max * detail::deg)), 1.0});
   }
   if (p.free.fric) map.coords.push_back({micro_parameter::fric, 0.0, p.fric_max, 0.5});
-  if (p.free.pb_ten && (strength_t || strength_b)) add_log(micro_parameter::pb_ten, start.pb_ten);
+  if (p.free.pb_ten && (strength_t || strength_b || p.free.pb_ten_always)) add_log(micro_parameter::pb_ten, start.pb_ten);
   const std::size_t n = map.coords.size();
   if (n == 0) throw_invalid("free (number of free micro-parameters)", 0, "[1, 8]");
   std::vector<fit_vector> prior(n);
-  for (std::size_t j = 0; j < n; ++j) prior[j] = detail::prior_column(map.coords[j].what, map.tie_e, map.tie_k);
+  for (std::size_t j = 0; j < n; ++j)
+    prior[j] = detail::prior_column(map.coords[j].what, map.tie_e, map.tie_k, p.free.pb_ten_always);
 
   // Evaluations of the search settings: coordinates, figures, time.
   struct record { std::vector<double> x; fit_vector fig; double objective; bool valid; };
