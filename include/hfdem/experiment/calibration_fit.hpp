@@ -427,8 +427,9 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool p
       break;
     case micro_parameter::pb_ten:
       if (pb_ten_finite) {
-        // measured where tensile breaks shape the envelope (sandstone 1, pb_rmul 1.3, pb_ten
-        // 25 -> 40 -> 1000 MPa, docs/calibration.md session 7): mean slopes over that range
+        // UCS, c, phi: measured where tensile breaks shape the envelope (sandstone 1, pb_rmul
+        // 1.3, pb_ten 25 -> 40 -> 1000 MPa, docs/calibration.md session 7), the mean of the two
+        // slopes; tensile: assumed (not measured), below the shear cap T follows pb_ten
         at(P::ucs) = 0.35;
         at(P::cohesion) = 0.25;
         at(P::friction_angle) = 0.12;
