@@ -13,6 +13,7 @@
 //             [--max-evaluations 30] [--time-budget 3300] [--search-seeds 2] [--seeds 5]
 //             [--search-size-factor 0.5] [--search-rate 3e-7] [--size-factor 1] [--rate r]
 //             [--biaxial-rate rb] [--tests ucs,biaxial] [--no-crack-free-window] [--free-pb-ten]
+//             [--objective-power p]
 //
 // --fit (issue 5 item 5, experiment/calibration_fit.hpp): searches the micro-parameters (emod
 // with pb_emod tied, kratio with pb_kratio tied, pb_coh, pb_fa, fric; pb_ten when a tensile
@@ -135,6 +136,8 @@ int main(int argc, char** argv) {
   app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)");
   app.add_option("--search-size-factor", search_size_factor, "--fit: specimen size factor of the search (default 0.5)");
   app.add_option("--search-rate", search_rate, "--fit: strain per cycle of the search, every test (default 3e-7; 0: the suite's rates)");
+  double objective_power = 2;
+  app.add_option("--objective-power", objective_power, "--fit: p of the objective (sum |error/tolerance|^p)^(2/p), 2..64 (default 2: least squares; 8 centres conflicting properties in their tolerances)");
   bool free_pb_ten = false;
   app.add_flag("--free-pb-ten", free_pb_ten, "--fit: search pb_ten even without a tensile target (a finite pb_ten lowers phi and straightens the envelope)");
   app.add_flag("--crack-free-window", crack_free,
@@ -248,6 +251,7 @@ int main(int argc, char** argv) {
       fp.targets = targets;
       fp.max_evaluations = max_evaluations;
       fp.free.pb_ten_always = free_pb_ten;
+      fp.objective_power = objective_power;
       fp.time_budget = time_budget;
       fp.confirm = p;
       require_non_negative("--search-rate", search_rate);
@@ -441,6 +445,7 @@ int main(int argc, char** argv) {
       fj["search_settings"] = settings_json(f.search_settings);
       fj["confirm_settings"] = settings_json(f.confirm_settings);
       fj["crack_free_window"] = crack_free;
+      fj["objective_power"] = fp.objective_power;
       j["fit"] = fj;
     }
     io::write_json_atomic(out + "/summary.json", j);

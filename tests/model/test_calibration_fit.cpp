@@ -267,6 +267,47 @@ TEST_CASE("calibration fit: pb_ten is searched without a tensile target only wit
   }
 }
 
+TEST_CASE("calibration fit: with conflicting UCS and cohesion targets, objective_power 8 centres both in their tolerances") {
+  // pb_fa and fric fixed: the surrogate's UCS / c is then fixed too (both ~ pb_coh), and the
+  // targets ask for a UCS / c 20 % higher. In ln residuals u (UCS, tol 0.10) and v (c, tol 0.15)
+  // with v - u = ln 1.2, minimising (u/0.1)^p + (v/0.15)^p gives (v/0.15) / (|u|/0.1) =
+  // 1.5^(1/(p-1)): 1.5 for least squares, 1.06 for p = 8.
+  auto start = specimen::material_by_name("mortar");
+  const auto r0 = surrogate{}(start, default_fit_search_settings());
+  calibration_targets t;
+  t.material = "mortar";
+  t.young = 1.1 * r0.young.mean;
+  t.poisson = r0.poisson.mean + 0.01;
+  t.ucs = 1.1 * r0.ucs.mean;
+  t.cohesion = 1.1 * r0.cohesion.mean / 1.2;
+  t.friction_angle = r0.friction_angle.mean;  // met by the fixed pb_fa and fric
+  double fraction_ratio[2] = {0, 0}, largest[2] = {0, 0};
+  for (const int power : {2, 8}) {
+    CAPTURE(power);
+    fit_params p;
+    p.targets = t;
+    p.free.pb_fa = p.free.fric = false;
+    p.objective_power = power;
+    p.max_confirmations = 1;
+    const auto r = fit_material(start, p, surrogate{});
+    const double u = std::log(r.figures[2] / t.ucs), v = std::log(r.figures[5] / t.cohesion);
+    CHECK(v - u == doctest::Approx(std::log(1.2)).epsilon(1e-6));  // the conflict is structural
+    const double fu = std::abs(u) / 0.10, fv = std::abs(v) / 0.15;
+    MESSAGE("power " << power << ": UCS at " << fu << ", c at " << fv << " of their tolerances, "
+                     << r.search_evaluations << " evaluations");
+    CHECK(u < 0);
+    CHECK(v > 0);
+    fraction_ratio[power == 8] = fv / fu;
+    largest[power == 8] = std::max(fu, fv);
+    CHECK(r.accepted);  // both inside either way here (fractions 0.56 / 0.84 and 0.71 / 0.76)
+    CHECK(std::abs(r.errors[0]) < 0.6 * 0.05);  // the unconflicted properties are still met
+    CHECK(std::abs(r.errors[1]) < 0.6 * 0.03);
+  }
+  CHECK(fraction_ratio[0] == doctest::Approx(1.5).epsilon(0.05));
+  CHECK(fraction_ratio[1] == doctest::Approx(std::pow(1.5, 1.0 / 7)).epsilon(0.05));
+  CHECK(largest[1] < largest[0] - 0.05);  // the largest tolerance fraction is smaller
+}
+
 TEST_CASE("calibration fit: the default confirmation is the full-size 5-seed suite and its cost is planned from the search") {
   const calibration_params c = default_fit_confirm_settings(), s = default_fit_search_settings();
   const calibration_params suite{};

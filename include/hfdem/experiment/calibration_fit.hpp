@@ -8,7 +8,7 @@
 /// The search works on coordinates x: ln emod (pb_emod tied to it by the start ratio, or free),
 /// ln kratio (pb_kratio tied or free), ln pb_coh, ln tan pb_fa, fric (linear: it may start at
 /// 0), ln pb_ten; and on residuals rho: ln(figure / target) for every property but nu, for which
-/// rho = nu - nu_target. The objective is sum_k w_k (rho_k / tol_k)^2 over the fitted properties.
+/// rho = nu - nu_target. The objective is sum_k w_k (rho_k / tol_k)^2 over the fitted properties (fit_params::objective_power p: (sum w |rho/tol|^p)^(2/p)).
 /// 1. start: the given micro-parameters are evaluated.
 /// 2. guess: one Gauss–Newton step with the prior sensitivity matrix of the known scalings (E
 ///    follows emod, nu follows kratio, the strengths follow pb_coh, phi follows pb_fa and fric):
@@ -210,6 +210,11 @@ struct fit_params {
   double pb_fa_max = 88;
   double max_step = 0.7;     ///< trust radius of a secant step [coordinate units] > 0
   double simplex_step = 0.15;  ///< initial Nelder–Mead step [coordinate units] > 0
+  /// Power p of the objective (sum_k w_k |rho_k/tol_k|^p)^(2/p) [-] in [2, 64]. 2: least
+  /// squares, which, when two fitted properties conflict, leaves the one with the larger
+  /// tolerance nearer its edge (rho_k/tol_k proportional to tol_k); a large p approaches the
+  /// largest |rho/tol| and centres such a fit in the acceptance box (docs/calibration.md).
+  double objective_power = 2;
   calibration_params search = default_fit_search_settings();    ///< settings of one search evaluation
   calibration_params confirm = default_fit_confirm_settings();  ///< settings of the confirmation
 
@@ -227,6 +232,7 @@ struct fit_params {
     require_open("pb_fa_max", pb_fa_max, pb_fa_min, 90);
     require_positive("max_step", max_step);
     require_positive("simplex_step", simplex_step);
+    if (!(objective_power >= 2 && objective_power <= 64)) throw_invalid("objective_power", objective_power, "[2, 64]");
     search.validate();
     confirm.validate();
     const auto t = target_vector(targets), w = weights.vector();
@@ -251,7 +257,7 @@ struct fit_iteration {
   specimen::material micro{};   ///< the micro-parameters evaluated
   fit_vector figures{};         ///< measured [Pa; -; deg]
   fit_vector errors{};          ///< relative error (nu: absolute); NaN for properties not fitted
-  double objective = 0;         ///< sum w (rho/tol)^2 against the (shifted) targets of the phase
+  double objective = 0;         ///< sum w (rho/tol)^2 (objective_power: see fit_params) against the (shifted) targets of the phase
   /// Every fitted property within its tolerance (search rows: x search_fraction, against the
   /// targets of the phase, shifted by the bias in correction rows; `errors` are always against
   /// the true targets).
@@ -570,9 +576,12 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
     bool valid = true;
     const auto r = residuals(fig, off, valid);
     if (!valid) return 1e6;
+    // (sum_k w_k |rho_k/tol_k|^p)^(2/p): p = 2 is least squares; the power 2/p keeps the
+    // scale of a squared tolerance fraction for every p
+    const double pw = p.objective_power;
     double s = 0;
-    for (std::size_t k : fitted) s += w[k] * (r[k] / tol[k]) * (r[k] / tol[k]);
-    return s;
+    for (std::size_t k : fitted) s += w[k] * std::pow(std::abs(r[k] / tol[k]), pw);
+    return pw == 2 ? s : std::pow(s, 2 / pw);
   };
   // Search errors are judged against the shifted targets: error of exp(rho) - 1 (nu: rho).
   auto within_of = [&](const fit_vector& fig, const fit_vector& off, double fraction) {
@@ -702,30 +711,62 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
   auto lm_step = [&](std::size_t b, const std::vector<fit_vector>& J, double radius) {
     bool vb = true;
     const auto rb = residuals(recs[b].fig, offset, vb);
-    std::vector<double> H(n * n, 0.0), g(n, 0.0);
-    for (std::size_t k : fitted) {
-      const double s = w[k] / (tol[k] * tol[k]);
-      for (std::size_t a = 0; a < n; ++a) {
-        g[a] -= s * J[a][k] * rb[k];
-        for (std::size_t c = 0; c < n; ++c) H[a * n + c] += s * J[a][k] * J[c][k];
+    // damped Gauss-Newton step minimising sum_k s_k (rho_k + J_k . d)^2 inside the radius
+    auto solve = [&](const fit_vector& s) {
+      std::vector<double> H(n * n, 0.0), g(n, 0.0);
+      for (std::size_t k : fitted) {
+        for (std::size_t a = 0; a < n; ++a) {
+          g[a] -= s[k] * J[a][k] * rb[k];
+          for (std::size_t c = 0; c < n; ++c) H[a * n + c] += s[k] * J[a][k] * J[c][k];
+        }
       }
-    }
-    double trace = 0;
-    for (std::size_t a = 0; a < n; ++a) trace += H[a * n + a];
-    double mu = 1e-6 * std::max(trace, 1e-12);
-    std::vector<double> d(n, 0.0);
-    for (int it = 0; it < 60; ++it, mu *= 3) {
-      auto Hm = H;
-      for (std::size_t a = 0; a < n; ++a) Hm[a * n + a] += mu;
-      if (!detail::solve_dense(Hm, g, n, d)) continue;
+      double trace = 0;
+      for (std::size_t a = 0; a < n; ++a) trace += H[a * n + a];
+      double mu = 1e-6 * std::max(trace, 1e-12);
+      std::vector<double> d(n, 0.0);
+      for (int it = 0; it < 60; ++it, mu *= 3) {
+        auto Hm = H;
+        for (std::size_t a = 0; a < n; ++a) Hm[a * n + a] += mu;
+        if (!detail::solve_dense(Hm, g, n, d)) continue;
+        double mx = 0;
+        for (double v : d) mx = std::max(mx, std::abs(v));
+        if (mx <= radius) break;
+      }
       double mx = 0;
       for (double v : d) mx = std::max(mx, std::abs(v));
-      if (mx <= radius) break;
-    }
-    double mx = 0;
-    for (double v : d) mx = std::max(mx, std::abs(v));
-    if (mx > radius)
-      for (double& v : d) v *= radius / mx;
+      if (mx > radius)
+        for (double& v : d) v *= radius / mx;
+      return d;
+    };
+    fit_vector s{};
+    for (std::size_t k : fitted) s[k] = w[k] / (tol[k] * tol[k]);
+    auto d = solve(s);
+    // objective_power p > 2: the p-norm of the linear model by iteratively reweighted least
+    // squares (weights |rho/tol|^(p-2) of the predicted residuals), each solution taken with
+    // the factor 1/(p-1), which makes the iteration Newton's method on the p-norm (Burrus,
+    // "Iterative reweighted least squares", OpenStax CNX 2012).
+    const double pw = p.objective_power;
+    if (pw > 2)
+      for (int it = 0; it < 80; ++it) {
+        fit_vector q{};
+        double big = 0;
+        for (std::size_t k : fitted) {
+          double r = rb[k];
+          for (std::size_t a = 0; a < n; ++a) r += J[a][k] * d[a];
+          q[k] = std::abs(r / tol[k]);
+          big = std::max(big, q[k]);
+        }
+        if (!(big > 0)) break;
+        for (std::size_t k : fitted) s[k] = w[k] / (tol[k] * tol[k]) * std::pow(std::max(q[k] / big, 1e-3), pw - 2);
+        const auto dn = solve(s);
+        double change = 0;
+        for (std::size_t a = 0; a < n; ++a) {
+          const double step = (dn[a] - d[a]) / (pw - 1);
+          d[a] += step;
+          change = std::max(change, std::abs(step));
+        }
+        if (change < 1e-6) break;
+      }
     std::vector<double> x = recs[b].x;
     for (std::size_t a = 0; a < n; ++a) x[a] += d[a] * map.coords[a].scale;
     return map.project(x);
