@@ -378,6 +378,11 @@ TEST_CASE("calibration fit: bad settings name the parameter") {
     p.search_fraction = 0;
     CHECK(fit(p).find("search_fraction") != std::string::npos);
   }
+  for (const double bad : {1.5, 100.0, std::numeric_limits<double>::quiet_NaN()}) {
+    auto p = ok;
+    p.objective_power = bad;
+    CHECK(fit(p).find("objective_power") != std::string::npos);
+  }
   {
     auto p = ok;
     p.tolerance.ucs = -0.1;
