@@ -397,7 +397,7 @@ struct fit_map {
 /// Prior sensitivity d rho_k / d x_j of the known scalings (docs/calibration.md "Automatic
 /// calibration"): E ~ emod, nu rises with kratio, strengths ~ pb_coh, the cap of the tensile
 /// bond strength c/tan(phi_b) falls with pb_fa, phi rises with pb_fa and fric.
-inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool pb_ten_finite = false) {
+inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool pb_ten_always) {
   using P = fit_property;
   fit_vector c{};
   auto at = [&](P p) -> double& { return c[std::size_t(p)]; };
@@ -432,7 +432,7 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool p
       at(P::friction_angle) = 0.11;
       break;
     case micro_parameter::pb_ten:
-      if (pb_ten_finite) {
+      if (pb_ten_always) {  // fit_free::pb_ten_always: pb_ten searched to shape the envelope
         // UCS, c, phi: measured where tensile breaks shape the envelope (sandstone 1, pb_rmul
         // 1.3, pb_ten 25 -> 40 -> 1000 MPa, docs/calibration.md session 7), the mean of the two
         // slopes; tensile: assumed (not measured), below the shear cap T follows pb_ten
