@@ -7,6 +7,7 @@
 //   calibrate --material mortar --tests tension,ucs,biaxial,brazilian --seeds 5 --out DIR
 //             [--params fitted.toml] [--size-factor f] [--rate r] [--biaxial-rate rb]
 //             [--cycles-to-peak N] [--increment de [--hold-ufr u]]
+//             [--brazilian-platen-friction f] [--brazilian-loading-angle deg]
 //             [--threads n] [--plane-strain] [--checkpoint-every N] [--restart DIR/checkpoint.hfdem]
 //             [--stop-after-cycles N] [--crack-free-window]
 //   calibrate --fit --material mortar --out DIR  [--target-file targets.toml] [--params start.toml]
@@ -128,6 +129,11 @@ int main(int argc, char** argv) {
   app.add_option("--increment", increment,
                  "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
+  double loading_angle = 0;
+  app.add_option("--brazilian-loading-angle", loading_angle,
+                 "Brazilian disc with two flats, loading angle 2a in degrees, 0..60 (0: the round disc)");
+  double platen_friction = experiment::brazilian_params{}.platen_friction;
+  app.add_option("--brazilian-platen-friction", platen_friction, "Brazilian platens' friction coefficient (default 0.5)");
   app.add_option("--threads", threads, "worker threads (seeds and tests in parallel)");
   app.add_flag("--plane-strain", plane_strain, "report E and nu under plane strain (default: plane stress)");
   auto* fit_flag = app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (experiment/calibration_fit.hpp)");
@@ -200,6 +206,12 @@ int main(int argc, char** argv) {
     p.loading.increment = increment;
     if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
+    if (app.count("--brazilian-loading-angle") > 0) {
+      require_closed("--brazilian-loading-angle", loading_angle, 0, 60);
+      p.brazilian_loading_angle = loading_angle;
+    }
+    require_non_negative("--brazilian-platen-friction", platen_friction);
+    p.brazilian_platen_friction = platen_friction;
     if (plane_strain) p.fit.convention = analysis::plane_convention::plane_strain;
     p.fit.end_before_first_crack = crack_free;
     std::filesystem::create_directories(out + "/curves");
@@ -226,7 +238,9 @@ int main(int argc, char** argv) {
                    " seeds=" + std::to_string(seeds) + " size_factor=" + num(size_factor) + " rmin=" + num(rmin) +
                    " rate=" + num(p.loading.strain_rate) + " biaxial_rate=" + num(p.biaxial_loading().strain_rate) +
                    " increment=" + num(increment) + " hold_ufr=" + num(hold_ufr) +
-                   " cycles_to_peak=" + num(p.loading.cycles_to_peak);
+                   " cycles_to_peak=" + num(p.loading.cycles_to_peak) +
+                   " brazilian_loading_angle=" + num(p.brazilian_loading_angle) +
+                   " brazilian_platen_friction=" + num(p.brazilian_platen_friction);
       if (stop_after > 0)
         ck.after_sample = [&](const std::string& what, std::uint64_t cycles) {
           if (cycles < stop_after) return;
@@ -387,6 +401,9 @@ int main(int argc, char** argv) {
     set["increment"] = p.loading.increment;
     set["hold_ufr"] = p.loading.hold_ufr;
     set["size_factor"] = p.size_factor;
+    set["brazilian_loading_angle_deg"] = p.brazilian_loading_angle;
+    set["brazilian_platen_friction"] = p.brazilian_platen_friction;
+    set["brazilian_stop_fraction"] = p.brazilian_stop.post_peak_fraction;
     set["threads"] = double(p.threads);
     set["fit_window"] = io::json_value::array({p.fit.lower_fraction, p.fit.upper_fraction});
     set["crack_free_window"] = p.fit.end_before_first_crack;  // window ended below the first crack

@@ -108,6 +108,27 @@ TEST_CASE("tensile strengths and mean_sd") {
   CHECK(m.n == 5);
 }
 
+TEST_CASE("flattened Brazilian disc: Wang et al. factor against the round disc and Hondros' arc load") {
+  CHECK(a::flattened_brazilian_factor(0) == 1.0);
+  CHECK(a::brazilian_tensile_strength(15e3, 0.05, 1.0, 0) == a::brazilian_tensile_strength(15e3, 0.05));
+  // Independent check: Hondros' centre stress for a radial load over the arc 2a,
+  // 2F/(pi D t) (sin 2a - a) / a, agrees with the flats' factor to second order in a.
+  const double pi = 3.14159265358979323846;
+  double last = 1.0;
+  for (double deg : {2.0, 10.0, 20.0, 30.0}) {
+    const double al = 0.5 * deg * pi / 180, hondros = (std::sin(2 * al) - al) / al;
+    const double k = a::flattened_brazilian_factor(deg);
+    CHECK(k < last);  // wider flats spread the load: the centre stress per unit force falls
+    CHECK(k == doctest::Approx(hondros).epsilon(deg <= 20 ? 1e-3 : 4e-3));
+    last = k;
+  }
+  CHECK(a::flattened_brazilian_factor(20) == doctest::Approx(0.9603).epsilon(2e-4));
+  CHECK(a::brazilian_tensile_strength(15e3, 0.05, 1.0, 20) ==
+        doctest::Approx(0.9603 * 190985.93).epsilon(2e-4));
+  CHECK(message_of([] { a::flattened_brazilian_factor(61); }).find("loading_angle") != std::string::npos);
+  CHECK(message_of([] { a::flattened_brazilian_factor(-1); }).find("loading_angle") != std::string::npos);
+}
+
 TEST_CASE("macro properties: bad input names the parameter") {
   const curve c = synthetic(0, 0, 1);
   CHECK(message_of([&] { a::elastic_moduli(c.e1, c.e2, c.s1, {.lower_fraction = 0.6, .upper_fraction = 0.2}); })

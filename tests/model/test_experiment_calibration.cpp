@@ -230,6 +230,51 @@ TEST_CASE("experiment: direct tension and Brazilian records follow their definit
   }
 }
 
+TEST_CASE("experiment: Brazilian disc with platen friction splits at a reproducible load") {
+  // Frictionless platens (the vessel's walls), a 5 % stop and carved rim discs hanging on one
+  // bond: the load fell with no bond broken and the test ended there (mortar, SPEC size:
+  // 1.2-10.8 MPa over 5 seeds; here seeds 1-3 give 5.3-10.8 MPa with friction alone). With the
+  // defaults (platen friction 0.5, 20 % stop, rim discs with < 2 bonds removed) every test
+  // ends on the split: bonds broke, a steep drop, strengths within 25 % of each other
+  // (recorded: 9.08, 10.82, 10.96 MPa).
+  const single_thread one;
+  std::vector<double> t;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const auto& s = specimen_of(seed);
+    auto sim = s.sim;
+    const auto r = run_brazilian(sim, s.vessel, {.loading = {.strain_rate = 3e-7}, .equilibrium = s.params});
+    CHECK(r.reason == stop_reason::post_peak_drop);
+    CHECK(r.loose_removed < r.discs / 20);
+    const auto& last = r.history.samples.back();
+    CHECK(last.axial_stress < 0.8 * r.tensile_strength);
+    CHECK(last.cracks_tension + last.cracks_shear >= 10);  // the split broke bonds
+    t.push_back(r.tensile_strength);
+  }
+  const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
+  CHECK(*hi < 1.25 * *lo);
+  CHECK(*lo > 5e6);  // well above the 1.2-5.3 MPa of the early stops
+}
+
+TEST_CASE("experiment: flattened Brazilian disc keeps its discs between the flats") {
+  const auto& s = specimen_of(1);
+  const single_thread one;
+  auto sim = s.sim;
+  const double angle = 30;
+  const auto r = run_brazilian(sim, s.vessel, {.loading_angle = angle, .loading = {.strain_rate = 3e-7},
+                                               .equilibrium = s.params});
+  const auto box = specimen::box_of(s.sim, s.vessel);
+  const double cy = 0.5 * (box.y0 + box.y1), pi = 3.14159265358979323846;
+  const double flat = 0.5 * r.diameter * std::cos(0.5 * angle * pi / 180);
+  double worst = -1;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    worst = std::max(worst, std::abs(sim.particles.position[i].y() - cy) + sim.particles.radius[i] - flat);
+  CHECK(worst < 0.5 * s.params.r_min);  // loading moved the discs a little
+  CHECK(worst > -2 * s.params.ratio * s.params.r_min);  // the flats are where the platens bear
+  CHECK(r.tensile_strength ==
+        doctest::Approx(analysis::brazilian_tensile_strength(r.peak_force, r.diameter, 1.0, angle)));
+  CHECK(r.reason == stop_reason::post_peak_drop);
+}
+
 TEST_CASE("experiment: bad parameters name the parameter") {
   CHECK(message_of([] { uniaxial_params{.confinement = -1}.validate(); }).find("confinement") != std::string::npos);
   CHECK(message_of([] { loading_params{.strain_rate = 0}.validate(); }).find("strain_rate") != std::string::npos);
@@ -242,6 +287,10 @@ TEST_CASE("experiment: bad parameters name the parameter") {
   CHECK(message_of([] { stop_params{.record_interval = 0}.validate(); }).find("record_interval") != std::string::npos);
   CHECK(message_of([] { direct_tension_params{.grip_fraction = 0.6}.validate(); }).find("grip_fraction") !=
         std::string::npos);
+  CHECK(message_of([] { brazilian_params{.loading_angle = 70}.validate(); }).find("loading_angle") != std::string::npos);
+  CHECK(message_of([] { brazilian_params{.platen_friction = -0.1}.validate(); }).find("platen_friction") !=
+        std::string::npos);
+  CHECK(message_of([] { brazilian_params{.rim_min_bonds = -1}.validate(); }).find("rim_min_bonds") != std::string::npos);
   CHECK(message_of([] { brazilian_params{.diameter_fraction = 0}.validate(); }).find("diameter_fraction") !=
         std::string::npos);
   CHECK(message_of([] { calibration_params{.biaxial_rate = -1e-7}.validate(); }).find("biaxial_rate") !=

@@ -206,6 +206,27 @@ inline double brazilian_tensile_strength(double peak_force, double diameter, dou
   return 2.0 * peak_force / (pi * diameter * thickness);  // MODEL.md §7 (ISRM)
 }
 
+/// \brief Correction k of the flattened Brazilian disc, T = k 2 F/(pi D t) (Wang, Jia, Kou,
+/// Zhang & Lin 2004, IJRMMS 41:245, eq. for the centre stress of a disc with two parallel flats):
+/// k = (2 cos^3 a + cos a + sin a / a)^2 / (8 (cos a + sin a / a)) * a / sin a, a = half the
+/// loading angle. k -> 1 as the flats vanish; k(20 deg) = 0.960 (Hondros' arc load: 0.960 too).
+/// \param loading_angle 2a [deg] in [0, 60]: the angle each flat subtends at the centre.
+inline double flattened_brazilian_factor(double loading_angle) {
+  require_closed("loading_angle", loading_angle, 0, 60);
+  if (loading_angle == 0) return 1.0;
+  constexpr double pi = 3.14159265358979323846;
+  const double a = 0.5 * loading_angle * pi / 180.0;
+  const double c = std::cos(a), sa = std::sin(a) / a;
+  const double num = 2 * c * c * c + c + sa;
+  return num * num / (8 * (c + sa)) / sa;
+}
+
+/// \brief Brazilian tensile strength of a flattened disc, k 2 F/(pi D t) [Pa]
+/// (flattened_brazilian_factor); loading_angle 0 is the round disc of the ISRM formula.
+inline double brazilian_tensile_strength(double peak_force, double diameter, double thickness, double loading_angle) {
+  return flattened_brazilian_factor(loading_angle) * brazilian_tensile_strength(peak_force, diameter, thickness);
+}
+
 /// \brief Direct tensile strength T = F/(W t) [Pa] (MODEL.md §7).
 /// \param peak_force F [N] >= 0; \param width W [m] > 0; \param thickness t [m] > 0 (1 in 2D).
 inline double direct_tensile_strength(double peak_force, double width, double thickness = 1.0) {

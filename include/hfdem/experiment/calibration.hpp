@@ -90,7 +90,9 @@ struct calibration_params {
     double friction_angle = std::numeric_limits<double>::quiet_NaN();
   } expected{};
   stop_params tension_stop{};
-  stop_params brazilian_stop{.post_peak_fraction = 0.95};    ///< the split (brazilian_test.hpp)
+  stop_params brazilian_stop = brazilian_params{}.stop;  ///< the split (brazilian_test.hpp)
+  double brazilian_platen_friction = brazilian_params{}.platen_friction;  ///< [-] (brazilian_params::platen_friction)
+  double brazilian_loading_angle = 0;  ///< flats of the Brazilian disc, 2a [deg] (brazilian_params::loading_angle)
   analysis::elastic_fit_params fit{};  ///< E/nu window 20-60 % of the UCS peak; plane convention
   unsigned threads = 2;                ///< worker threads [-], >= 1
 
@@ -113,6 +115,8 @@ struct calibration_params {
     biaxial_stop.validate();
     tension_stop.validate();
     brazilian_stop.validate();
+    require_closed("brazilian_loading_angle", brazilian_loading_angle, 0, 60);
+    require_non_negative("brazilian_platen_friction", brazilian_platen_friction);
     fit.validate();
     if (threads < 1) throw_invalid("threads", 0, "[1, inf)");
   }
@@ -502,7 +506,8 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
         break;
       }
       case brazilian:
-        r.brazilian = run_brazilian(sim, v, {.loading = p.loading, .stop = p.brazilian_stop, .equilibrium = g}, lc);
+        r.brazilian = run_brazilian(sim, v, {.loading_angle = p.brazilian_loading_angle, .platen_friction = p.brazilian_platen_friction, .loading = p.loading,
+                                                .stop = p.brazilian_stop, .equilibrium = g}, lc);
         break;
       case tension:
         r.tension = run_direct_tension(sim, v, {.loading = p.loading, .stop = p.tension_stop, .equilibrium = g}, lc);
