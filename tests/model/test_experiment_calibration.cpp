@@ -119,6 +119,32 @@ TEST_CASE("experiment: ramp factor and stopping rule on a synthetic record") {
     if (g.dropped(sq)) stopped_at = k;
   }
   CHECK(stopped_at == 51);  // peak first at k = 40 (strain 4e-3); 1.25 x -> 5e-3, exceeded at k = 51
+
+  // min_breaks_in_drop: a 30 % drop with 2 breaks (a disc giving way) does not stop; the load
+  // recovers to a higher peak, and the drop after it, with 12 breaks, stops at once.
+  test_history b;
+  const stop_params sb{.post_peak_fraction = 0.8, .min_peak = 1e6, .min_breaks_in_drop = 10};
+  stopped_at = -1;
+  for (int k = 0; k <= 200 && stopped_at < 0; ++k) {
+    double sig = 1e6 * k;                       // 0..20 MPa
+    std::size_t cr = 0;
+    if (k > 20) sig = 14e6, cr = 2;             // local drop to 0.7 x 20 MPa, two breaks
+    if (k > 25) sig = 14e6 + 1e6 * (k - 25);    // reloading to 30 MPa at k = 41
+    if (k > 41) sig = 20e6, cr = 14;            // the split: 12 breaks since the peak
+    b.add({.step = std::uint64_t(k), .axial_strain = 1e-4 * k, .axial_stress = sig, .cracks_shear = cr});
+    if (b.dropped(sb)) stopped_at = k;
+  }
+  CHECK(stopped_at == 42);
+  CHECK(b.peak_axial_stress() == doctest::Approx(30e6));
+  // the same record with min_breaks_in_drop = 0 stops on the local drop
+  test_history b0;
+  const stop_params s0{.post_peak_fraction = 0.8, .min_peak = 1e6};
+  stopped_at = -1;
+  for (int k = 0; k <= 30 && stopped_at < 0; ++k) {
+    b0.add({.step = std::uint64_t(k), .axial_strain = 1e-4 * k, .axial_stress = k > 20 ? 14e6 : 1e6 * k});
+    if (b0.dropped(s0)) stopped_at = k;
+  }
+  CHECK(stopped_at == 21);
 }
 
 TEST_CASE("experiment: small mortar UCS equals its regression record") {
@@ -234,7 +260,7 @@ TEST_CASE("experiment: Brazilian disc with platen friction splits at a reproduci
   // Frictionless platens (the vessel's walls), a 5 % stop and carved rim discs hanging on one
   // bond: the load fell with no bond broken and the test ended there (mortar, SPEC size:
   // 1.2-10.8 MPa over 5 seeds; here seeds 1-3 give 5.3-10.8 MPa with friction alone). With the
-  // defaults (platen friction 0.5, 20 % stop, rim discs with < 2 bonds removed) every test
+  // defaults (platen friction 0.5, 20 % stop with 10 breaks, rim discs with < 2 bonds removed) every test
   // ends on the split: bonds broke, a steep drop, strengths within 25 % of each other
   // (recorded: 9.08, 10.82, 10.96 MPa).
   const single_thread one;

@@ -49,10 +49,13 @@ struct brazilian_params {
   /// (remove_loose_discs). 0 keeps every carved disc.
   int rim_min_bonds = 2;
   loading_params loading{};  ///< diametral strain rate per cycle and its ramp
-  /// Stops after a 20 % drop: the split of the disc. The discs under the platens break a few
-  /// bonds before the split, each a drop of a few per cent (a 5 % rule stopped there); flat
-  /// platens keep loading the two halves after the split, so the rule must not wait long.
-  stop_params stop{.post_peak_fraction = 0.8};
+  /// Stops after a 20 % drop with at least 10 bonds broken in it: the split of the disc (a
+  /// crack across a fifth of the about 50 discs of a SPEC-size diameter at least). The discs
+  /// under the platens break a few bonds before the split, each a drop of a few per cent (a 5 %
+  /// rule stopped there), and a disc giving way under a platen can drop the load by 20 % with
+  /// two or three breaks; flat platens keep loading the two halves after the split, so the
+  /// rule must not wait long.
+  stop_params stop{.post_peak_fraction = 0.8, .min_breaks_in_drop = 10};
   std::uint64_t release_cycles = 3000;  ///< cycle cap of the relaxation after carving [-], >= 0
   specimen::genesis_params equilibrium{};
 

@@ -62,6 +62,10 @@ struct stop_params {
   /// Also stop once the strain exceeds (1 + this) x the strain at the peak without a new peak
   /// [-], > 0 (a confined specimen may soften slowly; only its peak is needed); inf disables.
   double post_peak_strain = std::numeric_limits<double>::infinity();
+  /// The fraction rule counts a drop only once at least this many bonds broke since the peak
+  /// sample [-], >= 0 (0: any drop). A Brazilian disc's split breaks a crack's worth of bonds;
+  /// a disc giving way under a platen drops the load as far with two or three.
+  std::uint64_t min_breaks_in_drop = 0;
   double max_strain = 0.05;            ///< strain cap [-], > 0
   std::uint64_t max_steps = 400000;    ///< cycle cap of the loading stage [-], >= 1
   std::uint64_t record_interval = 10;  ///< cycles between samples [-], >= 1
@@ -97,7 +101,10 @@ struct test_history {
   /// True once the loading stress fell below fraction x peak after a peak above min_peak.
   bool dropped(const stop_params& p) const {
     if (samples.empty() || !(peak > p.min_peak)) return false;
-    if (samples.back().axial_stress - reference < p.post_peak_fraction * peak) return true;
+    const auto& last = samples.back();
+    const auto& top = samples[peak_index];
+    const std::uint64_t breaks = (last.cracks_tension + last.cracks_shear) - (top.cracks_tension + top.cracks_shear);
+    if (last.axial_stress - reference < p.post_peak_fraction * peak && breaks >= p.min_breaks_in_drop) return true;
     const double e_peak = samples[peak_index].axial_strain;
     return e_peak > 0 && samples.back().axial_strain > (1.0 + p.post_peak_strain) * e_peak;
   }
