@@ -404,6 +404,7 @@ int main(int argc, char** argv) {
     set["brazilian_loading_angle_deg"] = p.brazilian_loading_angle;
     set["brazilian_platen_friction"] = p.brazilian_platen_friction;
     set["brazilian_stop_fraction"] = p.brazilian_stop.post_peak_fraction;
+    set["brazilian_min_breaks_in_drop"] = double(p.brazilian_stop.min_breaks_in_drop);
     set["threads"] = double(p.threads);
     set["fit_window"] = io::json_value::array({p.fit.lower_fraction, p.fit.upper_fraction});
     set["crack_free_window"] = p.fit.end_before_first_crack;  // window ended below the first crack

@@ -7,8 +7,9 @@
 /// constant rate (diametral strain per cycle, speed ramped up smoothly). Recorded: axial stress
 /// = 2F/(pi D t) (the ISRM tensile stress at the centre, F = mean platen force; x Wang et al.'s
 /// k with flats), axial strain = platen approach / D. Stops after the peak at a set drop (the
-/// split); the Brazilian tensile strength is the peak of the record. Checkpoint / restart of the loading loop: the `loading_checkpoint`
-/// hook (history.hpp); put_result / get_result store a finished test's outcome.
+/// split); the Brazilian tensile strength is the peak of the record. Checkpoint / restart of
+/// the loading loop: the `loading_checkpoint` hook (history.hpp); put_result / get_result
+/// store a finished test's outcome.
 #pragma once
 #include <hfdem/analysis/macro_properties.hpp>
 #include <hfdem/core/crack_log.hpp>
@@ -35,14 +36,14 @@ struct brazilian_params {
   double diameter_fraction = 1.0;
   /// Loading angle 2a of a flattened disc [deg] in [0, 60] (Wang et al. 2004): the discs beyond
   /// two flats at y = +-(D/2) cos a are removed too, so each platen bears on a band of discs
-  /// instead of the one or two extreme ones (which crush or let the disc roll: the round
-  /// disc's strength scatters 3-10x between seeds, docs/calibration.md). 0: the round disc.
+  /// instead of the one or two extreme ones. 0: the round disc of the ISRM formula (the
+  /// default; with platen friction it needs no flats, docs/calibration.md).
   double loading_angle = 0;
   /// Friction coefficient of the platens [-] >= 0 (the walls' linear law `fric`; the vessel's
   /// walls are frictionless; steel on rock 0.2-0.6). Frictionless platens leave the disc free
   /// to roll and slide on its one or two extreme discs: the force then falls without a bond
   /// breaking, and the strength scattered 3-10x between seeds (docs/calibration.md "Brazilian
-  /// test: platen friction and the stop").
+  /// test: platen friction, loose rim discs and the stop").
   double platen_friction = 0.5;
   /// After carving, discs with fewer intact bonds than this are removed (repeatedly) [-] >= 0:
   /// a rim disc on one bond under a platen turns away and drops the load with no bond broken

@@ -92,7 +92,7 @@ struct calibration_params {
   stop_params tension_stop{};
   stop_params brazilian_stop = brazilian_params{}.stop;  ///< the split (brazilian_test.hpp)
   double brazilian_platen_friction = brazilian_params{}.platen_friction;  ///< [-] (brazilian_params::platen_friction)
-  double brazilian_loading_angle = 0;  ///< flats of the Brazilian disc, 2a [deg] (brazilian_params::loading_angle)
+  double brazilian_loading_angle = brazilian_params{}.loading_angle;  ///< flats, 2a [deg] (brazilian_params::loading_angle)
   analysis::elastic_fit_params fit{};  ///< E/nu window 20-60 % of the UCS peak; plane convention
   unsigned threads = 2;                ///< worker threads [-], >= 1
 
@@ -506,8 +506,11 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
         break;
       }
       case brazilian:
-        r.brazilian = run_brazilian(sim, v, {.loading_angle = p.brazilian_loading_angle, .platen_friction = p.brazilian_platen_friction, .loading = p.loading,
-                                                .stop = p.brazilian_stop, .equilibrium = g}, lc);
+        r.brazilian = run_brazilian(sim, v,
+                                    {.loading_angle = p.brazilian_loading_angle,
+                                     .platen_friction = p.brazilian_platen_friction,
+                                     .loading = p.loading, .stop = p.brazilian_stop, .equilibrium = g},
+                                    lc);
         break;
       case tension:
         r.tension = run_direct_tension(sim, v, {.loading = p.loading, .stop = p.tension_stop, .equilibrium = g}, lc);
