@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   app.add_option("--increment", increment,
                  "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
-  double loading_angle = 0;
+  double loading_angle = experiment::brazilian_params{}.loading_angle;
   app.add_option("--brazilian-loading-angle", loading_angle,
                  "Brazilian disc with two flats, loading angle 2a in degrees, 0..60 (0: the round disc)");
   double platen_friction = experiment::brazilian_params{}.platen_friction;
@@ -206,10 +206,8 @@ int main(int argc, char** argv) {
     p.loading.increment = increment;
     if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
-    if (app.count("--brazilian-loading-angle") > 0) {
-      require_closed("--brazilian-loading-angle", loading_angle, 0, 60);
-      p.brazilian_loading_angle = loading_angle;
-    }
+    require_closed("--brazilian-loading-angle", loading_angle, 0, 60);
+    p.brazilian_loading_angle = loading_angle;
     require_non_negative("--brazilian-platen-friction", platen_friction);
     p.brazilian_platen_friction = platen_friction;
     if (plane_strain) p.fit.convention = analysis::plane_convention::plane_strain;

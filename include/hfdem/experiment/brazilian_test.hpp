@@ -121,8 +121,9 @@ std::size_t remove_loose_discs(simulation<M>& sim, int min_bonds) {
     std::size_t removed = 0;
     for (;;) {
       std::vector<int> bonds(sim.particles.size(), 0);
-      for (std::size_t c = 0; c < sim.contacts.size(); ++c)
-        if (law::intact(sim.contacts.state[c])) ++bonds[sim.contacts.pair[c].i], ++bonds[sim.contacts.pair[c].j];
+      for (std::size_t c = 0; c < sim.contacts.size(); ++c)  // a replaced contact's state is not used
+        if (!(sim.contacts.flags[c] & contact_replaced) && law::intact(sim.contacts.state[c]))
+          ++bonds[sim.contacts.pair[c].i], ++bonds[sim.contacts.pair[c].j];
       std::vector<bool> keep(sim.particles.size());
       std::size_t drop = 0;
       for (std::size_t i = 0; i < keep.size(); ++i) drop += !(keep[i] = bonds[i] >= min_bonds);

@@ -232,7 +232,7 @@ struct fit_params {
     require_open("pb_fa_max", pb_fa_max, pb_fa_min, 90);
     require_positive("max_step", max_step);
     require_positive("simplex_step", simplex_step);
-    if (!(objective_power >= 2 && objective_power <= 64)) throw_invalid("objective_power", objective_power, "[2, 64]");
+    require_closed("objective_power", objective_power, 2, 64);
     search.validate();
     confirm.validate();
     const auto t = target_vector(targets), w = weights.vector();

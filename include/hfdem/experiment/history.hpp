@@ -105,8 +105,7 @@ struct test_history {
     const auto& top = samples[peak_index];
     const std::uint64_t breaks = (last.cracks_tension + last.cracks_shear) - (top.cracks_tension + top.cracks_shear);
     if (last.axial_stress - reference < p.post_peak_fraction * peak && breaks >= p.min_breaks_in_drop) return true;
-    const double e_peak = samples[peak_index].axial_strain;
-    return e_peak > 0 && samples.back().axial_strain > (1.0 + p.post_peak_strain) * e_peak;
+    return top.axial_strain > 0 && last.axial_strain > (1.0 + p.post_peak_strain) * top.axial_strain;
   }
   /// Column extractors (for analysis::elastic_moduli and CSV output).
   std::vector<double> axial_strain() const { return column(&test_sample::axial_strain); }
