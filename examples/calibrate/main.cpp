@@ -146,6 +146,8 @@ int main(int argc, char** argv) {
   app.add_option("--objective-power", objective_power, "--fit: p of the objective (sum |error/tolerance|^p)^(2/p), 2..64 (default 2: least squares; 8 centres conflicting properties in their tolerances)");
   bool free_pb_ten = false;
   app.add_flag("--free-pb-ten", free_pb_ten, "--fit: search pb_ten even without a tensile target (a finite pb_ten lowers phi and straightens the envelope)");
+  bool free_rr_fric = false;
+  app.add_flag("--free-rr-fric", free_rr_fric, "--fit: search the rolling resistance rr_fric too, 0..1 (docs/rolling_resistance.md)");
   app.add_flag("--crack-free-window", crack_free,
                "E and nu from the UCS curve below its first crack (default with --fit)");
   app.add_flag("--no-crack-free-window", no_crack_free,
@@ -263,6 +265,7 @@ int main(int argc, char** argv) {
       fp.targets = targets;
       fp.max_evaluations = max_evaluations;
       fp.free.pb_ten_always = free_pb_ten;
+      fp.free.rr_fric = free_rr_fric;
       fp.objective_power = objective_power;
       fp.time_budget = time_budget;
       fp.confirm = p;
@@ -276,10 +279,10 @@ int main(int argc, char** argv) {
         const auto& m = it.micro;
         const auto& f = it.figures;
         std::fprintf(stderr,
-                     "calibrate --fit %s: #%zu %-11s emod %.4g kratio %.4g pb_coh %.4g pb_fa %.2f fric %.3f pb_ten %.4g"
+                     "calibrate --fit %s: #%zu %-11s emod %.4g kratio %.4g pb_coh %.4g pb_fa %.2f fric %.3f pb_ten %.4g rr_fric %.3f"
                      " -> E %.2f GPa nu %.3f UCS %.1f T %.2f c %.2f MPa phi %.1f; objective %.3g%s (%.0f s, %.0f s total)\n",
                      std::string(m.name).c_str(), it.index, std::string(experiment::phase_name(it.phase)).c_str(), m.emod,
-                     m.kratio, m.pb_coh, m.pb_fa, m.fric, m.pb_ten, f[0] / 1e9, f[1], f[2] / 1e6, f[3] / 1e6, f[5] / 1e6,
+                     m.kratio, m.pb_coh, m.pb_fa, m.fric, m.pb_ten, m.rr_fric, f[0] / 1e9, f[1], f[2] / 1e6, f[3] / 1e6, f[5] / 1e6,
                      f[6], it.objective, it.within ? " within" : "", it.wall_time, it.elapsed);
       });
       log.close();

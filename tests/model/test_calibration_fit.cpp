@@ -267,6 +267,31 @@ TEST_CASE("calibration fit: pb_ten is searched without a tensile target only wit
   }
 }
 
+TEST_CASE("calibration fit: rr_fric is searched only with fit_free::rr_fric, within 0 ... rr_fric_max") {
+  for (const bool on : {false, true}) {
+    CAPTURE(on);
+    fit_params p;
+    p.targets = hidden_targets(false);
+    p.free.rr_fric = on;
+    p.rr_fric_max = 0.4;
+    p.max_evaluations = 4;
+    p.max_confirmations = 1;
+    const auto start = specimen::material_by_name("mortar");  // rr_fric 0
+    const auto r = fit_material(start, p, surrogate{});
+    std::size_t moved = 0;
+    for (const auto& it : r.iterations) {
+      moved += it.micro.rr_fric != 0.0;
+      CHECK(it.micro.rr_fric >= 0.0);
+      CHECK(it.micro.rr_fric <= 0.4);
+    }
+    if (on) CHECK(moved > 0);  // its prior (UCS, c, phi rise with it) moves it in the first guess
+    else CHECK(moved == 0);
+  }
+  fit_params bad;
+  bad.rr_fric_max = 0;
+  CHECK_THROWS_WITH_AS(bad.validate(), doctest::Contains("rr_fric_max"), invalid_parameter);
+}
+
 TEST_CASE("calibration fit: with conflicting UCS and cohesion targets, objective_power 8 centres both in their tolerances") {
   // pb_fa and fric fixed: the surrogate's UCS / c is then fixed too (both ~ pb_coh), and the
   // targets ask for a UCS / c 20 % higher. In ln residuals u (UCS, tol 0.10) and v (c, tol 0.15)
@@ -514,6 +539,7 @@ TEST_CASE("parameter file: micro_fields names every micro-parameter once, read a
       {"pb_coh_sd", [](const mat& m) { return m.pb_coh_sd; }, 2.5e6, false},
       {"pb_fa", [](const mat& m) { return m.pb_fa; }, 37, false},
       {"pb_kratio", [](const mat& m) { return m.pb_kratio; }, 1.9, true},
+      {"rr_fric", [](const mat& m) { return m.rr_fric; }, 0.25, false},
   };
   REQUIRE(micro_fields.size() == std::size(refs));
   const mat base = specimen::material_by_name("mortar");

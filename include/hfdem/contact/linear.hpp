@@ -3,7 +3,9 @@
 /// spring with a Coulomb limit, optional normal/shear dashpots (MODEL.md §1.3). Satisfies
 /// contact::ContactLaw. Stiffness from the particle modulus E_c (`ba_Ec`) and the kn/ks ratio
 /// (`ba_krat`) by the PFC 4.0 ball-series rule (default, MODEL.md §2.2a) or the PFC 5
-/// deformability rule (§2.2b), or given directly.
+/// deformability rule (§2.2b), or given directly. Optional rolling resistance (PFC "rrlinear",
+/// docs/rolling_resistance.md): a bending moment with rolling stiffness k_r = k_s R_bar^2 and
+/// the limit |M_r| <= rr_fric R_bar F_n; rr_fric = 0 (the default) is the plain linear law.
 #pragma once
 #include <hfdem/contact/concepts.hpp>
 #include <hfdem/core/error.hpp>
@@ -55,6 +57,7 @@ struct linear {
     S ks = 0;          ///< shear stiffness, rule direct [N/m]
     S dp_nratio = 0;   ///< normal critical-damping ratio beta_n [-] (MODEL.md §1.3)
     S dp_sratio = 0;   ///< shear critical-damping ratio beta_s [-]
+    S rr_fric = 0;     ///< rolling-resistance coefficient mu_r `rr_fric` [-] (0: no rolling resistance)
     stiffness_rule rule = stiffness_rule::ball_series;
 
     void validate() const {
@@ -68,13 +71,20 @@ struct linear {
       require_non_negative("fric", fric);
       require_closed("dp_nratio", dp_nratio, 0, 1);
       require_closed("dp_sratio", dp_sratio, 0, 1);
+      require_closed("rr_fric", rr_fric, 0, 10);
     }
   };
 
   struct state {
     vec<D, S> fs = vec<D, S>::Zero();  ///< elastic shear force on B [N]
+    rot<D, S> mr = rot_zero<D, S>();   ///< rolling-resistance moment on B [N m] (rr_fric > 0)
     bool slip = false;
   };
+
+  /// Effective radius R_bar = R_A R_B / (R_A + R_B) of the rolling law (wall: R_B).
+  static S rolling_radius(const contact_kinematics<D, S>& k) {
+    return k.wall ? k.radius_b : k.radius_a * k.radius_b / (k.radius_a + k.radius_b);
+  }
 
   /// The springs' stiffness for these radii, loaded or not: {kn, ks} [N/m] (MODEL.md §2.2).
   static contact_stiffness<S> springs(const params& p, const contact_kinematics<D, S>& k) {
@@ -90,7 +100,8 @@ struct linear {
     const S ks = p.rule == stiffness_rule::direct ? p.ks : kn / p.kratio;
     // Dashpots shorten the stable step: divide by (sqrt(1+b^2)-b)^2 (MODEL.md §1.3).
     auto corr = [](S b) { const S c = std::sqrt(S(1) + b * b) - b; return S(1) / (c * c); };
-    return {kn * corr(p.dp_nratio), ks * corr(p.dp_sratio), S(0)};
+    const S rb = rolling_radius(k);
+    return {kn * corr(p.dp_nratio), ks * corr(p.dp_sratio), p.rr_fric > 0 ? ks * rb * rb : S(0)};
   }
 
   /// MODEL.md §2.1: Fn = kn U (U > 0), Fs* = Fs - ks dus, |Fs| <= fric Fn. Report = false
@@ -101,6 +112,7 @@ struct linear {
     contact_force<D, S> out;
     if (k.overlap <= 0) {  // separated: the linear part carries nothing and forgets its shear
       s.fs.setZero();
+      s.mr = rot_zero<D, S>();
       s.slip = false;
       return out;
     }
@@ -129,7 +141,27 @@ struct linear {
     if constexpr (Report) out.fs = fs_tot.norm();
     out.force = out.fn * k.normal + fs_tot;
     out.slipping = s.slip;
+    if (p.rr_fric > 0) out.couple = rolling_moment(p.rr_fric, ks, s, k, fn_el);
     return out;
+  }
+
+  /// PFC rrlinear: M_r -= k_r dtheta_b with k_r = k_s R_bar^2, then |M_r| <= rr_fric R_bar F_n
+  /// (linear part of F_n). 3D: bending only (the twist about the normal is free) and M_r kept
+  /// in the contact plane. Returns the couple on B.
+  static rot<D, S> rolling_moment(S rr_fric, S ks, state& s, const contact_kinematics<D, S>& k, S fn_el) {
+    const S rb = rolling_radius(k);
+    rot<D, S> dth = k.dtheta;
+    if constexpr (std::is_same_v<D, dim3>) {
+      dth -= dth.dot(k.normal) * k.normal;
+      rotate_into_plane<D, S>(s.mr, k.normal);
+    }
+    s.mr -= ks * rb * rb * dth;
+    const S limit = rr_fric * rb * fn_el;
+    S mag;
+    if constexpr (std::is_same_v<D, dim3>) mag = s.mr.norm();
+    else mag = std::abs(s.mr);
+    if (mag > limit) s.mr *= (mag > 0 ? limit / mag : S(0));
+    return s.mr;
   }
 };
 

@@ -41,7 +41,7 @@ struct linear_parallel_bond {
     auto out = linear_law::template compute<false>(p.contact, s.contact, k);
     const auto b = bond_law::template compute<false>(p.bond, s.bond, k);
     out.force += b.force;
-    out.couple = b.couple;
+    out.couple += b.couple;  // bond moment plus the linear part's rolling resistance, if any
     out.fn += b.fn;
     out.fn_bond = b.fn_bond;
     if constexpr (Report) out.fs = (out.force - out.force.dot(k.normal) * k.normal).norm();
@@ -56,6 +56,7 @@ struct linear_parallel_bond {
   static bool idle(state& s, S overlap) {
     if (!(overlap <= 0) || s.bond.bonded) return false;
     s.contact.fs.setZero();  // linear::compute, separated branch
+    s.contact.mr = rot_zero<D, S>();
     s.contact.slip = false;
     s.bond.broke = failure_mode::none;  // parallel_bond::compute, unbonded branch
     return true;

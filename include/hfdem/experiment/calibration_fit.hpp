@@ -103,9 +103,9 @@ struct fit_weights {
 };
 
 /// The micro-parameters the search may move (the others keep the start values).
-enum class micro_parameter { emod, pb_emod, kratio, pb_kratio, pb_coh, pb_fa, fric, pb_ten };
-inline constexpr std::array<std::string_view, 8> micro_parameter_names = {
-    "emod", "pb_emod", "kratio", "pb_kratio", "pb_coh", "pb_fa", "fric", "pb_ten"};
+enum class micro_parameter { emod, pb_emod, kratio, pb_kratio, pb_coh, pb_fa, fric, pb_ten, rr_fric };
+inline constexpr std::array<std::string_view, 9> micro_parameter_names = {
+    "emod", "pb_emod", "kratio", "pb_kratio", "pb_coh", "pb_fa", "fric", "pb_ten", "rr_fric"};
 
 /// Which micro-parameters are free.
 struct fit_free {
@@ -118,6 +118,9 @@ struct fit_free {
   /// pb_ten free without a tensile/Brazilian target too: a finite bond tensile strength lowers
   /// phi and straightens the Mohr-Coulomb envelope (sandstone 1, docs/calibration.md session 7).
   bool pb_ten_always = false;
+  /// Rolling resistance rr_fric searched too (docs/rolling_resistance.md); off by default, since
+  /// the SPEC rocks' PFC2D models have none.
+  bool rr_fric = false;
   bool tie_pb_emod = true;      ///< pb_emod = emod x (start pb_emod / start emod); false: its own coordinate
   bool tie_pb_kratio = true;    ///< pb_kratio = kratio x (start ratio); false: its own coordinate
 };
@@ -206,6 +209,7 @@ struct fit_params {
   double time_budget = 3300;
   double range_factor = 8;   ///< log-scaled parameters stay within start / f .. start x f [-] > 1
   double fric_max = 2;       ///< upper bound of fric [-] > 0
+  double rr_fric_max = 1;    ///< upper bound of rr_fric [-] > 0 (with fit_free::rr_fric)
   double pb_fa_min = 1;      ///< bounds of pb_fa [deg], 0 < min < max < 90
   double pb_fa_max = 88;
   double max_step = 0.7;     ///< trust radius of a secant step [coordinate units] > 0
@@ -228,6 +232,7 @@ struct fit_params {
     require_positive("time_budget", time_budget);
     if (!(range_factor > 1) || !std::isfinite(range_factor)) throw_invalid("range_factor", range_factor, "(1, inf)");
     require_positive("fric_max", fric_max);
+    require_closed("rr_fric_max", rr_fric_max, 1e-6, 10);
     require_open("pb_fa_min", pb_fa_min, 0, 90);
     require_open("pb_fa_max", pb_fa_max, pb_fa_min, 90);
     require_positive("max_step", max_step);
@@ -361,6 +366,7 @@ struct fit_map {
       case micro_parameter::pb_fa: return std::log(std::tan(m.pb_fa * deg));
       case micro_parameter::fric: return m.fric;
       case micro_parameter::pb_ten: return std::log(m.pb_ten);
+      case micro_parameter::rr_fric: return m.rr_fric;
     }
     return 0;
   }
@@ -382,6 +388,7 @@ struct fit_map {
         case micro_parameter::pb_fa: m.pb_fa = std::atan(std::exp(v)) / deg; break;
         case micro_parameter::fric: m.fric = std::max(0.0, v); break;
         case micro_parameter::pb_ten: m.pb_ten = std::exp(v); break;
+        case micro_parameter::rr_fric: m.rr_fric = std::max(0.0, v); break;
       }
     }
     if (tie_e) m.pb_emod = m.emod * pb_emod_ratio;
@@ -445,6 +452,13 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool p
       at(P::tensile) = at(P::brazilian) = 0.3;
       at(P::ucs) = 0.05;
       break;
+    case micro_parameter::rr_fric:
+      // measured (sandstone 1, half size, rr_fric 0 -> 0.3 at two points, docs/calibration.md
+      // "Sandstone 1, session 9"), the mean of the two slopes per unit rr_fric
+      at(P::ucs) = 0.3;
+      at(P::cohesion) = 0.37;
+      at(P::friction_angle) = 0.12;
+      break;
   }
   return c;
 }
@@ -468,7 +482,7 @@ inline double error_of(std::size_t k, double figure, double target) {
 /// Writes every evaluation of a fit as one row of a CSV file (io/csv.hpp, flushed per row):
 /// iteration, phase (0 start, 1 guess, 2 secant, 3 nelder_mead, 4 correction, 5 confirm), the
 /// micro-parameters emod_Pa, pb_emod_Pa, kratio, pb_kratio, pb_coh_Pa, pb_fa_deg, fric, pb_ten_Pa,
-/// the figures E_GPa, nu, UCS_MPa, tensile_MPa, brazilian_MPa, cohesion_MPa, friction_deg, the
+/// rr_fric, the figures E_GPa, nu, UCS_MPa, tensile_MPa, brazilian_MPa, cohesion_MPa, friction_deg, the
 /// errors err_<property> (relative; nu absolute; NaN when not fitted), objective, within (0/1),
 /// wall_time_s, elapsed_s.
 class fit_log {
@@ -476,7 +490,7 @@ class fit_log {
   explicit fit_log(const std::string& path)
       : w_(path,
            {"iteration", "phase", "emod_Pa", "pb_emod_Pa", "kratio", "pb_kratio", "pb_coh_Pa", "pb_fa_deg", "fric",
-            "pb_ten_Pa", "E_GPa", "nu", "UCS_MPa", "tensile_MPa", "brazilian_MPa", "cohesion_MPa", "friction_deg",
+            "pb_ten_Pa", "rr_fric", "E_GPa", "nu", "UCS_MPa", "tensile_MPa", "brazilian_MPa", "cohesion_MPa", "friction_deg",
             "err_E", "err_nu", "err_UCS", "err_tensile", "err_brazilian", "err_cohesion", "err_friction", "objective",
             "within", "wall_time_s", "elapsed_s"},
            io::csv_options{.flush_every_rows = 1, .flush_every_seconds = 0}) {}
@@ -486,7 +500,7 @@ class fit_log {
     const auto& f = it.figures;
     const auto& e = it.errors;
     std::vector<double> row = {double(it.index), double(it.phase), m.emod, m.pb_emod, m.kratio, m.pb_kratio,
-                               m.pb_coh, m.pb_fa, m.fric, m.pb_ten, f[0] / 1e9, f[1], f[2] / 1e6, f[3] / 1e6,
+                               m.pb_coh, m.pb_fa, m.fric, m.pb_ten, m.rr_fric, f[0] / 1e9, f[1], f[2] / 1e6, f[3] / 1e6,
                                f[4] / 1e6, f[5] / 1e6, f[6]};
     row.insert(row.end(), e.begin(), e.end());
     row.insert(row.end(), {it.objective, it.within ? 1.0 : 0.0, it.wall_time, it.elapsed});
@@ -553,8 +567,9 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
   }
   if (p.free.fric) map.coords.push_back({micro_parameter::fric, 0.0, p.fric_max, 0.5});
   if (p.free.pb_ten && (strength_t || strength_b || p.free.pb_ten_always)) add_log(micro_parameter::pb_ten, start.pb_ten);
+  if (p.free.rr_fric) map.coords.push_back({micro_parameter::rr_fric, 0.0, p.rr_fric_max, 0.25});
   const std::size_t n = map.coords.size();
-  if (n == 0) throw_invalid("free (number of free micro-parameters)", 0, "[1, 8]");
+  if (n == 0) throw_invalid("free (number of free micro-parameters)", 0, "[1, 9]");
   std::vector<fit_vector> prior(n);
   for (std::size_t j = 0; j < n; ++j)
     prior[j] = detail::prior_column(map.coords[j].what, map.tie_e, map.tie_k, p.free.pb_ten_always);

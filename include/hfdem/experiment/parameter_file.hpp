@@ -11,7 +11,7 @@
 /// (required) and tensile_MPa, brazilian_MPa (optional).
 /// material.toml: `material = "NAME"` (the base row), then `[micro]` with any of the PFC names
 /// density, emod, fric, kratio, pb_rmul, pb_emod, pb_ten, pb_ten_sd, pb_mcf, pb_coh, pb_coh_sd,
-/// pb_fa, pb_kratio (SI units: Pa, kg/m^3, degrees). `micro_fields` is the one list of these
+/// pb_fa, pb_kratio, rr_fric (SI units: Pa, kg/m^3, degrees). `micro_fields` is the one list of these
 /// names, in this order, with their specimen::material members: material_from, material_toml,
 /// the calibrate example's `fitted_parameters` JSON and hf_params::params_text all loop over it.
 #pragma once
@@ -41,7 +41,7 @@ struct micro_field {
 };
 
 /// Every micro-parameter a material.toml may set, in file order (file comment).
-inline constexpr std::array<micro_field, 13> micro_fields = {{
+inline constexpr std::array<micro_field, 14> micro_fields = {{
     {"density", &specimen::material::density, true},     // [kg/m^3]
     {"emod", &specimen::material::emod, true},           // [Pa]
     {"fric", &specimen::material::fric, false},          // [-]
@@ -55,6 +55,7 @@ inline constexpr std::array<micro_field, 13> micro_fields = {{
     {"pb_coh_sd", &specimen::material::pb_coh_sd, false},  // [Pa]
     {"pb_fa", &specimen::material::pb_fa, false},        // [deg]
     {"pb_kratio", &specimen::material::pb_kratio, true},  // [-]
+    {"rr_fric", &specimen::material::rr_fric, false},    // [-] rolling resistance (0: none)
 }};
 
 /// Flat view of a TOML-subset document: "table.key" -> raw value text (strings unquoted).

@@ -99,6 +99,7 @@ class simulation {
             settings.wall.kn == 0) {
           settings.wall = from;
           settings.wall.fric = 0;
+          if constexpr (requires(wp w) { w.rr_fric; }) settings.wall.rr_fric = 0;
         }
       }
     };

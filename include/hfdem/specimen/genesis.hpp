@@ -672,6 +672,7 @@ rectangle_vessel generate(simulation<M>& sim, const material& mat, const genesis
   auto settings = sim.settings;
   settings.contact = contact_params<typename M::scalar>(mat);
   settings.contact.contact.fric = 0;  // frictionless genesis (MODEL.md §6 step 1)
+  settings.contact.contact.rr_fric = 0;
   settings.search.skin = p.skin * p.r_min;
   sim.configure(settings);
   const simulation<M> blank = sim;  // the empty, configured simulation each attempt starts from

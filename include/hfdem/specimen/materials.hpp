@@ -41,6 +41,7 @@ struct material {
   double fric = 0;        ///< particle friction coefficient ba_fric [-]
   double kratio = 0;      ///< particle kn/ks ba_krat [-]
   bool kratio_assumed = false;  ///< true when the study gives no value (rich shale: 1.5 used)
+  double rr_fric = 0;     ///< rolling-resistance coefficient rr_fric [-] (PFC rrlinear; SPEC: 0, none)
   // parallel bonds (MODEL.md §3)
   double pb_rmul = 1;     ///< bond radius multiplier [-]
   double pb_emod = 0;     ///< bond E_c pb_Ec [Pa]
@@ -153,6 +154,7 @@ typename contact::linear_parallel_bond<dim2, S>::params contact_params(const mat
   p.contact.emod = S(m.emod);
   p.contact.kratio = S(m.kratio);
   p.contact.fric = S(m.fric);
+  p.contact.rr_fric = S(m.rr_fric);
   p.contact.rule = contact::stiffness_rule::ball_series;
   p.bond.pb_emod = S(m.pb_emod);
   p.bond.pb_kratio = S(m.pb_kratio);
