@@ -370,15 +370,9 @@ int main(int argc, char** argv) {
     j["stabilised_window_start_s"] = std::isfinite(ev.plateau_window_start) ? io::json_value(ev.plateau_window_start) : io::json_value();
     j["stabilised_drift_MPa"] = std::isfinite(ev.plateau_drift) ? io::json_value(ev.plateau_drift / 1e6) : io::json_value();
     j["stabilised_allowed_drift_MPa"] = p.plateau_drift_tolerance * (ev.breakdown_pressure - P[0]) / 1e6;
-    // why the run ended (hydraulic_fracture.hpp, "Stop"), from the record
+    // why the run ended (hydraulic_fracture.hpp, "Stop"), as the experiment's stop rule decided
     const double t_end = t.back(), t_r = hf.reached_time();
-    std::string stop = "time or flow-step cap before the fracture reached a side";
-    if (t_r >= 0) {
-      if (ev.stabilised && t_end >= t_r * (1 + p.post_reach_fraction)) stop = "stabilised after reaching a side";
-      else if (t_end >= t_r * (1 + p.max_post_reach_fraction)) stop = "post-reach cap (max_post_reach_fraction), not stabilised";
-      else stop = "time or flow-step cap after reaching a side, not stabilised";
-    }
-    j["stop_reason"] = stop;
+    j["stop_reason"] = hf.stop_reason();
     j["post_reach_time_s"] = t_r >= 0 ? io::json_value(t_end - t_r) : io::json_value();
     j["post_reach_fraction"] = p.post_reach_fraction;
     j["max_post_reach_fraction"] = p.max_post_reach_fraction;

@@ -52,6 +52,9 @@ struct outcome {
   double injected = 0, storage = 0, outflow = 0, wellbore_void = 0, max_void = 0;
   bool void_non_negative = false;
   bool reached = false;
+  ex::hf_stop stop = ex::hf_stop::running;
+  bool plateau = false;              // the stop rule's plateau test on the whole record
+  double t_end = 0, t_r = -1, post = 0, max_post = 0;
 };
 
 outcome run(const ex::hf_params& p) {
@@ -94,6 +97,12 @@ outcome run(const ex::hf_params& p) {
   const auto& L = hf.flow().state().ledger;
   o.ledger_balance = std::abs(L.imbalance()) / L.scale();
   o.reached = hf.reached_time() >= 0;
+  o.stop = hf.stop();
+  o.plateau = an::stabilised_pressure(t, P, hf.pressure_event_settings()).stabilised;
+  o.t_end = t.back();
+  o.t_r = hf.reached_time();
+  o.post = p.post_reach_fraction;
+  o.max_post = p.max_post_reach_fraction;
   return o;
 }
 
@@ -132,6 +141,18 @@ TEST_CASE("hydraulic_fracture: initiation precedes breakdown; injected + void = 
   // cavitates after breakdown, so the void is 0 here; the void term is still in the balance.)
   CHECK(o.storage > 0);   // both terms are really there
   CHECK(o.outflow > 0);
+  // the stop the experiment reports agrees with its record (hydraulic_fracture.hpp, "Stop")
+  MESSAGE("stop " << int(o.stop) << " at t " << o.t_end << " s, reached " << o.t_r << " s");
+  REQUIRE(o.stop != ex::hf_stop::running);
+  if (o.stop == ex::hf_stop::stabilised) {
+    CHECK(o.plateau);
+    CHECK(o.t_end >= o.t_r * (1 + o.post));
+  } else if (o.stop == ex::hf_stop::post_reach_cap) {
+    CHECK_FALSE(o.plateau);
+    CHECK(o.t_end >= o.t_r * (1 + o.max_post));
+  } else {
+    CHECK(o.stop == ex::hf_stop::flow_step_cap);  // reached, so not the pre-reach time cap
+  }
 }
 
 // Issue 6 / SPEC R3: "with sigma_H well above sigma_h and no notch the fracture follows sigma_H

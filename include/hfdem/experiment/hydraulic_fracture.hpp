@@ -277,6 +277,15 @@ inline double undrained_pressure(double p_r, double v_ref, double v, double k_f)
   return std::max(0.0, p_r + k_f * (v_ref - v) / v_ref);
 }
 
+/// Why inject() ended (file comment, "Stop").
+enum class hf_stop : std::uint8_t {
+  running = 0,         ///< not finished (or paused)
+  stabilised = 1,      ///< reached a side, then the wellbore pressure stabilised
+  post_reach_cap = 2,  ///< reached a side, not stabilised by (1 + max_post_reach_fraction) t_r
+  time_cap = 3,        ///< max_time before the fracture reached a side
+  flow_step_cap = 4    ///< max_flow_steps (before or after reaching)
+};
+
 /// One recorded flow step.
 struct hf_record {
   double time = 0;             ///< flow time at the end of the step [s]
@@ -516,10 +525,17 @@ class hydraulic_fracture {
       }
       if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, first_wb_crack_))
         reached_time_ = rec.time;
-      if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction) &&
-          (rec.time >= reached_time_ * (1 + p_.max_post_reach_fraction) || pressure_stabilised()))
-        break;   // file comment: stop
-      if (reached_time_ < 0 && rec.time >= t_cap) break;   // after reaching, the post-reach cap governs
+      if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction)) {
+        const bool stabilised = pressure_stabilised();  // file comment: stop
+        if (stabilised || rec.time >= reached_time_ * (1 + p_.max_post_reach_fraction)) {
+          cur.stop = stabilised ? hf_stop::stabilised : hf_stop::post_reach_cap;
+          break;
+        }
+      }
+      if (reached_time_ < 0 && rec.time >= t_cap) {  // after reaching, the post-reach cap governs
+        cur.stop = hf_stop::time_cap;
+        break;
+      }
       // next flow step (file comment)
       const double dp = std::abs(p_new - p_old);
       double next = dp > 0 ? dt * std::clamp(p_.pressure_step / dp, 0.5, 2.0) : 2 * dt;
@@ -529,6 +545,7 @@ class hydraulic_fracture {
       ++cur.n;
       if (cur.n < p_.max_flow_steps && pause(std::as_const(*this))) return false;
     }
+    if (cur.stop == hf_stop::running) cur.stop = hf_stop::flow_step_cap;
     cur.finished = true;
     return true;
   }
@@ -670,6 +687,21 @@ class hydraulic_fracture {
   double ramp_dt() const { return dt_ramp_; }
   /// Flow time when a crack first came within the boundary margin of a side [s] (< 0: never).
   double reached_time() const { return reached_time_; }
+  /// Why inject() ended (hf_stop::running before it has).
+  hf_stop stop() const { return cursor_.stop; }
+  /// stop() in words, for summary.json's stop_reason.
+  std::string stop_reason() const {
+    switch (cursor_.stop) {
+      case hf_stop::running: return "running";
+      case hf_stop::stabilised: return "stabilised after reaching a side";
+      case hf_stop::post_reach_cap: return "post-reach cap (max_post_reach_fraction), not stabilised";
+      case hf_stop::time_cap: return "time cap (max_time) before the fracture reached a side";
+      case hf_stop::flow_step_cap:
+        return reached_time_ >= 0 ? "flow-step cap (max_flow_steps) after reaching a side, not stabilised"
+                                  : "flow-step cap (max_flow_steps) before the fracture reached a side";
+    }
+    return "unknown";
+  }
   /// The wellbore-pressure series the stop rule reads and the examples analyse: (0, 0), then
   /// (time [s], pressure [Pa]) of every record.
   struct pressure_series_t {
@@ -734,6 +766,7 @@ class hydraulic_fracture {
     hf_record rec{};                  ///< the last record (cumulative ledger)
     specimen::vessel_box box0{};      ///< box at the start of the injection
     bool started = false, finished = false;
+    hf_stop stop = hf_stop::running;  ///< set when the loop ends
   };
 
   [[noreturn]] static void refuse(const io::archive_reader& r, const std::string& why) {
@@ -769,7 +802,7 @@ class hydraulic_fracture {
                                              dt_ramp_, reached_time_});
     w.put_scalar("hf.first_wellbore_crack", std::uint64_t(first_wb_crack_));
     const auto& c = cursor_;
-    w.put("hf.cursor", std::vector<std::uint64_t>{c.n, c.started, c.finished});
+    w.put("hf.cursor", std::vector<std::uint64_t>{c.n, c.started, c.finished, std::uint64_t(c.stop)});
     w.put("hf.cursor.values", std::vector<double>{c.dt, c.t_cap});
     w.put("hf.cursor.volumes", c.vol_old);
     w.put_scalar("hf.cursor.record", c.rec);
@@ -813,7 +846,7 @@ class hydraulic_fracture {
     cursor_.rec = r.get_scalar<hf_record>("hf.cursor.record");
     cursor_.box0 = r.get_scalar<specimen::vessel_box>("hf.cursor.box");
     const auto& net = flow_->network();
-    if (inst.size() != 2 || geo.size() != 9 || cn.size() != 3 || cv.size() != 2 ||
+    if (inst.size() != 2 || geo.size() != 9 || cn.size() != 4 || cn[3] > 4 || cv.size() != 2 ||
         relaxed_.size() != net.num_domains() || filled_.size() != net.num_domains() || void_.size() != net.num_domains() ||
         v_ref_.size() != net.num_domains() ||
         force_.size() != net.num_discs() || cursor_.vol_old.size() != (cn[1] ? net.num_domains() : 0))
@@ -833,6 +866,7 @@ class hydraulic_fracture {
     cursor_.n = cn[0];
     cursor_.started = cn[1] != 0;
     cursor_.finished = cn[2] != 0;
+    cursor_.stop = hf_stop(cn[3]);
     cursor_.dt = cv[0];
     cursor_.t_cap = cv[1];
     scratch_.assign(net.num_discs(), vec<dim2, double>::Zero());
@@ -940,9 +974,16 @@ class hydraulic_fracture {
       rec.front[k] = g.wing[k].cracks ? analysis::fluid_front(wet, centre_, g.wing[k].azimuth, 2 * r_max_) : 0.0;
     }
   }
-  // The plateau rule of the stop (file comment), on the series the examples read.
+  // The plateau rule of the stop (file comment), on the series the examples read; the series is
+  // refilled in a kept buffer (called every flow step after reaching: no allocation once grown).
   bool pressure_stabilised() const {
-    const auto s = pressure_series();
+    auto& s = stabilised_scratch_;
+    s.time.assign(1, 0.0);
+    s.pressure.assign(1, 0.0);
+    for (const auto& r : records_) {
+      s.time.push_back(r.time);
+      s.pressure.push_back(r.pressure);
+    }
     return analysis::stabilised_pressure(s.time, s.pressure, pressure_event_settings()).stabilised;
   }
   bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
@@ -971,6 +1012,7 @@ class hydraulic_fracture {
   std::unordered_set<std::uint32_t> wb_ids_;
   std::vector<std::size_t> wb_pipes_;
   std::vector<hf_record> records_;
+  mutable pressure_series_t stabilised_scratch_;  ///< pressure_stabilised()'s buffer
   std::vector<double> relaxed_, filled_;
   std::vector<double> void_;   ///< cavitation void per domain [m^3] (file comment)
   std::vector<double> v_ref_;  ///< domain volumes at the last flow step [m^3] (undrained split)
