@@ -9,12 +9,9 @@
 
 using namespace hfdem;
 using test::mech::kin2;
+using test::mech::rel_close;
 using test::mech::vec2;
 using law2 = contact::linear<dim2, double>;
-
-namespace {
-bool rel_close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::abs(b); }
-}  // namespace
 
 TEST_CASE("linear law: static overlap gives Fn = kn U with kn = t E_c (ball-series rule)") {
   const double E = 2.5e9, U = 3e-6;

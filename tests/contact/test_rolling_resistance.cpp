@@ -13,12 +13,9 @@
 
 using namespace hfdem;
 using test::mech::kin2;
+using test::mech::rel_close;
 using test::mech::vec2;
 using law2 = contact::linear<dim2, double>;
-
-namespace {
-bool rel_close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::abs(b); }
-}  // namespace
 
 TEST_CASE("rolling resistance: M = -k_r theta with k_r = k_s R_bar^2, capped at rr_fric R_bar Fn") {
   const double E = 1e9, U = 1e-5, kratio = 2.0, mur = 0.2;

@@ -35,6 +35,9 @@ struct scaled_2d : default_policies<dim2, double> {
 using vec2 = vec<dim2, double>;
 using vec3 = vec<dim3, double>;
 
+/// |a - b| <= tol |b|: relative agreement with the expected value b.
+inline bool rel_close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::abs(b); }
+
 /// Kinematics of a disc-disc contact in 2D for calling a law alone (MODEL.md §0): B moves by
 /// dcentre relative to A, no spin, so dnormal/dshear are the parts of dcentre along/normal to n.
 inline contact_kinematics<dim2, double> kin2(const vec2& normal, double overlap, const vec2& dcentre,
