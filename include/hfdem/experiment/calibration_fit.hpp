@@ -209,7 +209,7 @@ struct fit_params {
   double time_budget = 3300;
   double range_factor = 8;   ///< log-scaled parameters stay within start / f .. start x f [-] > 1
   double fric_max = 2;       ///< upper bound of fric [-] > 0
-  double rr_fric_max = 1;    ///< upper bound of rr_fric [-] > 0 (with fit_free::rr_fric)
+  double rr_fric_max = 1;    ///< upper bound of rr_fric [-] in [1e-6, 10] (with fit_free::rr_fric)
   double pb_fa_min = 1;      ///< bounds of pb_fa [deg], 0 < min < max < 90
   double pb_fa_max = 88;
   double max_step = 0.7;     ///< trust radius of a secant step [coordinate units] > 0
