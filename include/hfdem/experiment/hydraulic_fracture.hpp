@@ -708,14 +708,20 @@ class hydraulic_fracture {
     std::vector<double> time, pressure;
   };
   pressure_series_t pressure_series() const {
-    pressure_series_t s{{0.0}, {0.0}};
+    pressure_series_t s;
+    fill_pressure_series(s);
+    return s;
+  }
+  /// pressure_series() written into `s`, reusing its capacity.
+  void fill_pressure_series(pressure_series_t& s) const {
+    s.time.assign(1, 0.0);
+    s.pressure.assign(1, 0.0);
     s.time.reserve(records_.size() + 1);
     s.pressure.reserve(records_.size() + 1);
     for (const auto& r : records_) {
       s.time.push_back(r.time);
       s.pressure.push_back(r.pressure);
     }
-    return s;
   }
   /// Settings of analysis::find_pressure_events / stabilised_pressure for pressure_series(),
   /// as the stop rule reads it (file comment: stop):
@@ -846,7 +852,8 @@ class hydraulic_fracture {
     cursor_.rec = r.get_scalar<hf_record>("hf.cursor.record");
     cursor_.box0 = r.get_scalar<specimen::vessel_box>("hf.cursor.box");
     const auto& net = flow_->network();
-    if (inst.size() != 2 || geo.size() != 9 || cn.size() != 4 || cn[3] > 4 || cv.size() != 2 ||
+    if (inst.size() != 2 || geo.size() != 9 || cn.size() != 4 || cn[3] > std::uint64_t(hf_stop::flow_step_cap) ||
+        cv.size() != 2 ||
         relaxed_.size() != net.num_domains() || filled_.size() != net.num_domains() || void_.size() != net.num_domains() ||
         v_ref_.size() != net.num_domains() ||
         force_.size() != net.num_discs() || cursor_.vol_old.size() != (cn[1] ? net.num_domains() : 0))
@@ -978,12 +985,7 @@ class hydraulic_fracture {
   // refilled in a kept buffer (called every flow step after reaching: no allocation once grown).
   bool pressure_stabilised() const {
     auto& s = stabilised_scratch_;
-    s.time.assign(1, 0.0);
-    s.pressure.assign(1, 0.0);
-    for (const auto& r : records_) {
-      s.time.push_back(r.time);
-      s.pressure.push_back(r.pressure);
-    }
+    fill_pressure_series(s);
     return analysis::stabilised_pressure(s.time, s.pressure, pressure_event_settings()).stabilised;
   }
   bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
