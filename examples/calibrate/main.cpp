@@ -6,7 +6,8 @@
 // PNG pictures (stress–strain curves per test, Mohr circles with the fitted envelope).
 //   calibrate --material mortar --tests tension,ucs,biaxial,brazilian --seeds 5 --out DIR
 //             [--params fitted.toml] [--size-factor f] [--rate r] [--biaxial-rate rb]
-//             [--cycles-to-peak N] [--increment de [--hold-ufr u]]
+//             [--cycles-to-peak N] [--biaxial-cycles-to-peak Nb] [--max-rate-factor f]
+//             [--increment de [--hold-ufr u]]
 //             [--brazilian-platen-friction f] [--brazilian-loading-angle deg]
 //             [--threads n] [--plane-strain] [--checkpoint-every N] [--restart DIR/checkpoint.hfdem]
 //             [--stop-after-cycles N] [--crack-free-window]
@@ -30,8 +31,10 @@
 // fit, curves/, pictures).
 // --cycles-to-peak N (off by default): after the first crack a UCS or biaxial test loads faster,
 // by its expected peak strain (from the Mohr–Coulomb targets and the secant modulus at the first
-// crack) / (N x rate), clamped to [1, 3] (loading_params::cycles_to_peak; docs/calibration.md
-// "Rate scaled by the expected peak strain").
+// crack) / (N x rate), clamped to [1, --max-rate-factor] (loading_params::cycles_to_peak;
+// docs/calibration.md "Rate scaled by the expected peak strain"). --biaxial-cycles-to-peak Nb
+// (default 15000, cap 6): the same for the biaxial tests only (calibration_params::
+// biaxial_cycles_to_peak; docs/calibration.md "Biaxial peak-strain scaling"); 0 falls back to N.
 // --crack-free-window: E and nu from the UCS curve below its first crack (window 20-60 % of the
 // peak cut at the crack-free fraction; analysis::elastic_fit_params::end_before_first_crack,
 // applied in experiment::extract_properties). Default: on with --fit (the elastic constants of
@@ -106,6 +109,8 @@ int main(int argc, char** argv) {
   unsigned seeds = 5, threads = 2;
   double size_factor = 1.0, rate = 0, biaxial_rate = 0, rmin = 0, increment = 0, hold_ufr = 0;
   double search_size_factor = 0.5, search_rate = 3e-7, cycles_to_peak = 0;
+  double biaxial_cycles_to_peak = experiment::calibration_params{}.biaxial_cycles_to_peak;
+  double max_rate_factor = experiment::calibration_params{}.loading.max_rate_factor;
   bool plane_strain = false, quiet = false, fit = false, crack_free = false, no_crack_free = false;
   std::size_t max_evaluations = 30;
   unsigned search_seeds = 2;
@@ -126,6 +131,11 @@ int main(int argc, char** argv) {
   app.add_option("--cycles-to-peak", cycles_to_peak,
                  "UCS/biaxial: after the first crack raise the rate so the expected peak strain takes at least N cycles "
                  "(0: off, the default; 40000 leaves the mortar's rates as they are)");
+  app.add_option("--biaxial-cycles-to-peak", biaxial_cycles_to_peak,
+                 "biaxial tests: as --cycles-to-peak (default 15000; 0: the value of --cycles-to-peak, "
+                 "so 0 with no --cycles-to-peak loads at the plain biaxial rate)");
+  app.add_option("--max-rate-factor", max_rate_factor,
+                 "cap of the peak-strain rate factor of --cycles-to-peak / --biaxial-cycles-to-peak (default 6)");
   app.add_option("--increment", increment,
                  "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
@@ -205,6 +215,10 @@ int main(int argc, char** argv) {
     }
     require_non_negative("--cycles-to-peak", cycles_to_peak);
     p.loading.cycles_to_peak = cycles_to_peak;
+    require_non_negative("--biaxial-cycles-to-peak", biaxial_cycles_to_peak);
+    p.biaxial_cycles_to_peak = biaxial_cycles_to_peak;
+    require_at_least("--max-rate-factor", max_rate_factor, 1.0);
+    p.loading.max_rate_factor = max_rate_factor;
     p.loading.increment = increment;
     if (hold_ufr > 0) p.loading.hold_ufr = hold_ufr;
     p.threads = threads;
@@ -239,6 +253,8 @@ int main(int argc, char** argv) {
                    " rate=" + num(p.loading.strain_rate) + " biaxial_rate=" + num(p.biaxial_loading().strain_rate) +
                    " increment=" + num(increment) + " hold_ufr=" + num(hold_ufr) +
                    " cycles_to_peak=" + num(p.loading.cycles_to_peak) +
+                   " biaxial_cycles_to_peak=" + num(p.biaxial_loading().cycles_to_peak) +
+                   " max_rate_factor=" + num(p.loading.max_rate_factor) +
                    " brazilian_loading_angle=" + num(p.brazilian_loading_angle) +
                    " brazilian_platen_friction=" + num(p.brazilian_platen_friction);
       if (stop_after > 0)
@@ -399,6 +415,8 @@ int main(int argc, char** argv) {
     set["biaxial_strain_rate_per_cycle"] = p.biaxial_loading().strain_rate;
     set["elastic_speedup"] = p.loading.elastic_speedup;
     set["cycles_to_peak"] = p.loading.cycles_to_peak;
+    set["biaxial_cycles_to_peak"] = p.biaxial_loading().cycles_to_peak;
+    set["max_rate_factor"] = p.loading.max_rate_factor;
     set["increment"] = p.loading.increment;
     set["hold_ufr"] = p.loading.hold_ufr;
     set["size_factor"] = p.size_factor;

@@ -170,3 +170,29 @@ TEST_CASE("linear law: dashpots are off by default, with beta_n the normal dashp
   const double c = std::sqrt(1 + 0.04) - 0.2;
   CHECK(rel_close(law2::stiffness(pd, sd, kin2(vec2::UnitX(), U, dc)).kn, E / (c * c), 1e-12));
 }
+
+TEST_CASE("linear law in a simulation: the dashpot gets the effective mass, the plain law does not need it") {
+  using sim2 = simulation<test::elastic_2d>;
+  using lpb = contact::linear_parallel_bond<dim2, double>;
+  const double R = 1e-3, rho = 2650, E = 1e9, U = 1e-6, v = 0.01, dt = 1e-8;
+  const double m = rho * pi * R * R;  // disc mass, t = 1 m
+  auto first_fn = [&](double beta) {
+    sim2 sim;
+    sim.settings.contact.contact = {.emod = E, .kratio = 1.0, .fric = 0.5, .dp_nratio = beta};
+    sim.settings.timestep.dt = dt;
+    sim.particles.add({0.0, 0.0}, R, rho);
+    sim.particles.add({2 * R - U, 0.0}, R, rho);
+    test::mech::prescribe(sim, 0, vec2(v / 2, 0));  // closing at v
+    test::mech::prescribe(sim, 1, vec2(-v / 2, 0));
+    sim.step();
+    REQUIRE(sim.contacts.size() == 1);
+    return sim.contacts.fn[0];
+  };
+  CHECK_FALSE(lpb::uses_mass({}));
+  CHECK(lpb::uses_mass({.contact = {.emod = E, .dp_nratio = 0.1}}));
+  CHECK(lpb::uses_mass({.contact = {.emod = E, .dp_sratio = 0.1}}));
+  const double kn = E;  // ball-series rule, t = 1 m
+  CHECK(rel_close(first_fn(0), kn * U, 1e-9));
+  // MODEL.md §1.3: 2 beta sqrt(m_eff kn) v with m_eff = m m / (m + m) = m / 2
+  CHECK(rel_close(first_fn(0.2), kn * U + 2 * 0.2 * std::sqrt(0.5 * m * kn) * v, 1e-9));
+}

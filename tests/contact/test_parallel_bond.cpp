@@ -84,6 +84,37 @@ TEST_CASE("parallel bond in pure tension breaks at pb_ten x 2 R_bar t when pb_co
   CHECK(sim.particles.force[0].norm() == 0.0);
 }
 
+TEST_CASE("parallel bond stiffness is fixed at installation: a later pb_emod acts on new bonds only") {
+  sim2 sim;
+  two_bonded(sim, 1e12, 1e12, 30);
+  const double v = 0.05;
+  prescribe(sim, 0, vec2(-v / 2, 0));
+  prescribe(sim, 1, vec2(v / 2, 0));
+  sim.run(100);
+  const double fn100 = sim.contacts.fn[0];
+  // 4 x the modulus after installation: the installed bond keeps kn_bar = Eb / (2R) (PFC pb_kn)
+  sim.settings.contact.bond.pb_emod = 4 * Eb;
+  sim.settings.contact.bond.pb_kratio = 3;
+  sim.run(100);
+  CHECK(sim.contacts.fn[0] == doctest::Approx(2 * fn100).epsilon(1e-9));  // same increments, twice the opening
+  CHECK(sim.contacts.fn[0] == doctest::Approx(-kn_bar * A * 200 * v * dt).epsilon(1e-6));
+  const auto& st = sim.contacts.state[0].bond;
+  CHECK(st.kn == kn_bar);
+  CHECK(st.ks == kn_bar);  // pb_kratio 1 at installation
+  // the timestep estimate reads the same installed stiffness
+  using pb = contact::parallel_bond<dim2, double>;
+  const auto k = sim.pair_kinematics(0, 1, 0.0);
+  const auto stiff = pb::stiffness(sim.settings.contact.bond, st, k);
+  CHECK(stiff.kn == doctest::Approx(kn_bar * A).epsilon(1e-14));
+  CHECK(stiff.krot == doctest::Approx(kn_bar * I).epsilon(1e-14));
+  // a bond installed now takes the new modulus and ratio
+  pb::state fresh;
+  rng g(1);
+  pb::install(sim.settings.contact.bond, fresh, k, g);
+  CHECK(fresh.kn == doctest::Approx(4 * kn_bar).epsilon(1e-14));
+  CHECK(fresh.ks == doctest::Approx(4 * kn_bar / 3).epsilon(1e-14));
+}
+
 TEST_CASE("parallel bond with pb_ten > pb_coh/tan(pb_fa) fails 'in shear' at -Fn/A = pb_coh/tan(pb_fa)") {
   const double ten = 50e6, coh = 20e6, fa = 30;
   const double sigma_eff = coh / tan_deg(fa);  // 34.64 MPa (MODEL.md §3.5 consequence)

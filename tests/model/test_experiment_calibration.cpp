@@ -362,6 +362,31 @@ TEST_CASE("experiment: the peak-strain rate factor follows Hooke's law and its c
         std::string::npos);
 }
 
+TEST_CASE("experiment: the biaxial tests take their own cycles_to_peak, the UCS keeps the suite's") {
+  const auto& m = specimen::material_by_name("sandstone1");
+  calibration_params p;
+  // defaults: the UCS at its plain rate, the biaxial tests scaled
+  CHECK(p.ucs_test(m).loading.cycles_to_peak == 0);
+  CHECK(p.biaxial_test(m, 0).loading.cycles_to_peak == p.biaxial_cycles_to_peak);
+  CHECK(p.biaxial_cycles_to_peak > 0);
+  p.biaxial_cycles_to_peak = 0;
+  p.loading.cycles_to_peak = 40000;
+  CHECK(p.biaxial_loading().cycles_to_peak == 40000);  // 0: the suite's value
+  p.biaxial_cycles_to_peak = 20000;
+  CHECK(p.biaxial_test(m, 0).loading.cycles_to_peak == 20000);
+  CHECK(p.ucs_test(m).loading.cycles_to_peak == 40000);
+  CHECK(p.biaxial_test(m, 0).loading.strain_rate == p.biaxial_rate);
+  // with the UCS's scaling off the biaxial tests still scale: factor of a 2 % Hooke peak strain
+  p.loading.cycles_to_peak = 0;
+  p.loading.max_rate_factor = 4;
+  const loading_params b = p.biaxial_test(m, 0).loading;
+  CHECK(b.peak_rate_factor(200e6, 40e6, 4e-3) == 4.0);       // 5, capped at max_rate_factor
+  CHECK(b.peak_rate_factor(120e6, 40e6, 4e-3) == doctest::Approx(1.2e-2 / (20000 * 2e-7)));  // 3
+  CHECK(p.ucs_test(m).loading.peak_rate_factor(200e6, 40e6, 4e-3) == 1.0);
+  p.biaxial_cycles_to_peak = -1;
+  CHECK(message_of([&] { p.validate(); }).find("biaxial_cycles_to_peak") != std::string::npos);
+}
+
 TEST_CASE("experiment: expected peaks of the rate planning are the Mohr–Coulomb envelope of the targets") {
   const auto& m = specimen::material_by_name("mortar");
   calibration_params p;

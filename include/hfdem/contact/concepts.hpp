@@ -31,6 +31,14 @@ template <class L, class D = dim2, class S = double>
 concept ContactLaw = HasParams<L> && HasContactState<L> && ComputesContactForce<L, D, S> &&
                      ReportsStiffness<L, D, S>;
 
+/// Optional: L::uses_mass(params const&) -> bool; false lets the simulation skip the effective
+/// mass of contact_kinematics (left 0, a division saved per contact and cycle). A law without
+/// it always gets the mass.
+template <class L>
+concept SaysIfItUsesMass = requires(const typename L::params& p) {
+  { L::uses_mass(p) } -> std::same_as<bool>;
+};
+
 /// A law that can carry a bond: install it on an existing contact, tell whether it is intact
 /// and how it failed (parallel bond; later flat joint).
 template <class L, class D = dim2, class S = double>

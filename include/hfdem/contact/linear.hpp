@@ -81,6 +81,9 @@ struct linear {
     bool slip = false;
   };
 
+  /// True when compute() reads contact_kinematics::mass (the dashpots, MODEL.md §1.3).
+  static bool uses_mass(const params& p) { return p.dp_nratio > 0 || p.dp_sratio > 0; }
+
   /// Effective radius R_bar = R_A R_B / (R_A + R_B) of the rolling law (wall: R_B).
   static S rolling_radius(const contact_kinematics<D, S>& k) {
     return k.wall ? k.radius_b : k.radius_a * k.radius_b / (k.radius_a + k.radius_b);
@@ -122,9 +125,13 @@ struct linear {
     rotate_into_plane<D, S>(s.fs, k.normal);
     s.fs -= ks * k.dshear;
     const S limit = p.fric * fn_el;
-    const S mag = s.fs.norm();
-    s.slip = mag > limit;
-    if (s.slip) s.fs *= (mag > 0 ? limit / mag : S(0));
+    // |Fs| > limit decided on the squares (limit >= 0), the scale computed either way and
+    // selected: the slip state is unpredictable, and a mispredicted branch waits for sqrt.
+    const S mag2 = s.fs.squaredNorm();
+    s.slip = mag2 > limit * limit;
+    const S mag = std::sqrt(mag2);
+    const S scale = mag > 0 ? limit / mag : S(0);
+    s.fs *= s.slip ? scale : S(1);  // x 1 is exact
     S fn_d = 0;
     vec<D, S> fs_d = vec<D, S>::Zero();
     if (p.dp_nratio > 0 && k.dt > 0) {

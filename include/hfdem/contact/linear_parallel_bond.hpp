@@ -27,6 +27,9 @@ struct linear_parallel_bond {
     typename bond_law::state bond{};
   };
 
+  /// The bond never reads contact_kinematics::mass; the linear part only with dashpots.
+  static bool uses_mass(const params& p) { return linear_law::uses_mass(p.contact); }
+
   static contact_stiffness<S> stiffness(const params& p, const state& s, const contact_kinematics<D, S>& k) {
     const auto a = linear_law::stiffness(p.contact, s.contact, k);
     const auto b = bond_law::stiffness(p.bond, s.bond, k);

@@ -48,6 +48,9 @@ struct parallel_bond {
     S ten = 0;          ///< this bond's tensile strength [Pa]
     S coh = 0;          ///< this bond's cohesion [Pa]
     S tan_fa = 0;       ///< tan of the friction angle, cached at installation [-]
+    /// Normal and shear stiffness per unit area kn_bar, ks_bar [Pa/m], fixed at installation
+    /// (as PFC's per-contact pb_kn, pb_ks): a later pb_emod / pb_kratio acts on new bonds only.
+    S kn = 0, ks = 0;
     bool bonded = false;
     failure_mode broke = failure_mode::none;
   };
@@ -69,10 +72,12 @@ struct parallel_bond {
   }
 
   /// Create a stress-free bond (MODEL.md §3.2), strengths drawn from truncated Gaussians.
-  static void install(const params& p, state& s, const contact_kinematics<D, S>&, rng& g) {
+  static void install(const params& p, state& s, const contact_kinematics<D, S>& k, rng& g) {
     require_positive("pb_emod", p.pb_emod);
     s = state{};
     s.bonded = true;
+    s.kn = bond_kn(p, k);
+    s.ks = s.kn / p.pb_kratio;
     s.ten = p.pb_ten_sd > 0 ? std::max(S(0), p.pb_ten + p.pb_ten_sd * S(standard_normal(g))) : p.pb_ten;
     s.coh = p.pb_coh_sd > 0 ? std::max(S(0), p.pb_coh + p.pb_coh_sd * S(standard_normal(g))) : p.pb_coh;
     s.tan_fa = std::tan(p.pb_fa * S(hfdem::pi) / S(180));
@@ -84,8 +89,7 @@ struct parallel_bond {
   static contact_stiffness<S> stiffness(const params& p, const state& s, const contact_kinematics<D, S>& k) {
     if (!s.bonded) return {};
     const auto geo = bond_geometry(p, k);
-    const S kn = bond_kn(p, k);
-    return {kn * geo.area, kn / p.pb_kratio * geo.area, kn * geo.inertia};
+    return {s.kn * geo.area, s.ks * geo.area, s.kn * geo.inertia};
   }
 
   /// MODEL.md §3.3–3.5: increments, then tensile check, then shear check. Report = false
@@ -96,12 +100,12 @@ struct parallel_bond {
     s.broke = failure_mode::none;
     if (!s.bonded) return out;
     const auto geo = bond_geometry(p, k);
-    const S kn = bond_kn(p, k);
-    const S ks = kn / p.pb_kratio;
+    const S kn = s.kn, ks = s.ks;  // fixed at installation: two divisions fewer per cycle
     rotate_into_plane<D, S>(s.fs, k.normal);
     s.fn -= kn * geo.area * k.dnormal;  // opening lowers the compressive force (§3.3)
     s.fs -= ks * geo.area * k.dshear;
     S bend_mag, twist_mag = 0;
+    (void)twist_mag;
     if constexpr (std::is_same_v<D, dim2>) {
       s.moment -= kn * geo.inertia * k.dtheta;
       bend_mag = std::abs(s.moment);
@@ -114,15 +118,27 @@ struct parallel_bond {
       twist_mag = std::abs(mt);
       bend_mag = (s.moment - mt * k.normal).norm();
     }
-    const S sigma = s.fn / geo.area;
-    const S sigma_t = -sigma + p.pb_mcf * bend_mag * geo.radius / geo.inertia;
-    S tau = s.fs.norm() / geo.area;
-    if constexpr (!std::is_same_v<D, dim2>) tau += p.pb_mcf * twist_mag * geo.radius / geo.polar;
     const S tan_fa = s.tan_fa;
-    // Coulomb shear strength with the tension used in it capped at the tensile strength (§3.5).
-    const S tau_c = -sigma > s.ten ? s.coh - s.ten * tan_fa : s.coh + sigma * tan_fa;
-    if (sigma_t >= s.ten) s.broke = failure_mode::tension;
-    else if (tau >= tau_c) s.broke = failure_mode::shear;
+    if constexpr (std::is_same_v<D, dim2>) {
+      // The checks below in force units, without a division or square root (the cycle's cost
+      // is in the divider): sigma_t >= ten times I, and tau >= tau_c times A, with A = 2 r t,
+      // I = 2/3 r^3 t, I/A = r^2/3. Same outcome but at a tie within rounding.
+      const S r = geo.radius;
+      const S sigma_t_i = -s.fn * (r * r * S(1.0 / 3.0)) + p.pb_mcf * bend_mag * r;  // sigma_t I
+      // Coulomb shear strength with the tension used in it capped at the tensile strength (§3.5).
+      const S tau_c_a = -s.fn > s.ten * geo.area ? (s.coh - s.ten * tan_fa) * geo.area
+                                                 : s.coh * geo.area + s.fn * tan_fa;  // tau_c A
+      if (sigma_t_i >= s.ten * geo.inertia) s.broke = failure_mode::tension;
+      else if (tau_c_a <= 0 || s.fs.squaredNorm() >= tau_c_a * tau_c_a) s.broke = failure_mode::shear;
+    } else {
+      const S sigma = s.fn / geo.area;
+      const S sigma_t = -sigma + p.pb_mcf * bend_mag * geo.radius / geo.inertia;
+      const S tau = s.fs.norm() / geo.area + p.pb_mcf * twist_mag * geo.radius / geo.polar;
+      // Coulomb shear strength with the tension used in it capped at the tensile strength (§3.5).
+      const S tau_c = -sigma > s.ten ? s.coh - s.ten * tan_fa : s.coh + sigma * tan_fa;
+      if (sigma_t >= s.ten) s.broke = failure_mode::tension;
+      else if (tau >= tau_c) s.broke = failure_mode::shear;
+    }
     out.fn_bond = s.fn;
     if (s.broke != failure_mode::none) {
       // The bond is removed: it carries nothing from this step on (§3.5). Its forces stay in

@@ -62,11 +62,11 @@ struct calibration_params {
   /// loading with equilibrium holds).
   /// Quasi-static: halving it moves the mean UCS of 3 seeds by -0.9 % (SPEC size), -0.7 % (half
   /// size) and -1.0 % (quarter size, tests/model); docs/calibration.md "Quasi-static loading".
-  /// The peak-strain scaling (loading_params::cycles_to_peak, expected peaks from `expected`) is
-  /// off by default: 40 000 leaves every mortar test at its rate (all factors 1 on the session-5
-  /// SPEC-size records) and raises a soft rock's, but it is not yet checked on a rock whose peaks
-  /// are rate-sensitive (sandstone 1 with particle friction, docs/calibration.md).
-  loading_params loading{.strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0, .cycles_to_peak = 0};
+  /// The peak-strain scaling of the UCS (loading_params::cycles_to_peak, expected peaks from
+  /// `expected`) is off by default, so the UCS keeps the rate its quasi-static check passed at;
+  /// the biaxial tests scale (biaxial_cycles_to_peak). max_rate_factor 6 caps the biaxial factor.
+  loading_params loading{
+      .strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0, .cycles_to_peak = 0, .max_rate_factor = 6};
   /// UCS: stop at 0.9 x peak (E and nu come from the pre-peak branch, UCS is the peak; no
   /// continuous-loading UCS rose above its peak after this drop, docs/calibration.md).
   stop_params ucs_stop{.post_peak_fraction = 0.9};
@@ -82,6 +82,15 @@ struct calibration_params {
   /// -0.7 / -2.3 / -1.9 / -0.2 %, c by -0.4 %, phi by -0.3 deg; docs/calibration.md) and 46 % fewer
   /// biaxial cycles, the bulk of the suite.
   double biaxial_rate = 2e-7;
+  /// Peak-strain scaling of the biaxial tests [cycles] >= 0 (loading_params::cycles_to_peak):
+  /// after the first crack the platens load at biaxial_rate x (expected peak strain / (N x
+  /// biaxial_rate)), clamped to [1, loading.max_rate_factor]; 0: loading.cycles_to_peak (off by
+  /// default). 15 000 (session 10, docs/calibration.md "Biaxial peak-strain scaling"): the
+  /// biaxial tests are 70-87 % of the suite's cycles, and a rock that peaks at large strains
+  /// (sandstone 1 with particle friction: 2-4 %) loads 2.7-5 x faster. Measured cost on the
+  /// accepted sandstone 1 fit (SPEC size, 5 seeds): confined peaks +5 ... +8 %, c +3.9 %, phi
+  /// +1.1 deg against the plain 2e-7; five-test suite 476 s instead of over 20 minutes.
+  double biaxial_cycles_to_peak = 15000;
   /// Strength the rate planning expects (loading_params::cycles_to_peak; never a result): UCS
   /// [Pa], cohesion [Pa], friction angle [deg]; NaN: the material's real-rock targets.
   struct expected_strength {
@@ -107,6 +116,7 @@ struct calibration_params {
     require_non_negative("r_min", r_min);
     loading.validate();
     require_non_negative("biaxial_rate", biaxial_rate);
+    require_non_negative("biaxial_cycles_to_peak", biaxial_cycles_to_peak);
     biaxial_loading().validate();
     if (!std::isnan(expected.ucs)) require_positive("expected.ucs", expected.ucs);
     if (!std::isnan(expected.cohesion)) require_positive("expected.cohesion", expected.cohesion);
@@ -140,6 +150,7 @@ struct calibration_params {
   loading_params biaxial_loading() const {
     loading_params l = loading;
     if (biaxial_rate > 0) l.strain_rate = biaxial_rate;
+    if (biaxial_cycles_to_peak > 0) l.cycles_to_peak = biaxial_cycles_to_peak;
     return l;
   }
   /// The suite's UCS test of material m (the caller sets `equilibrium`).

@@ -20,7 +20,7 @@
 namespace hfdem::io {
 
 /// Content version of simulation checkpoints; bump when the layout below changes.
-inline constexpr std::uint32_t checkpoint_version = 2;  // 2: linear::state carries the rolling moment
+inline constexpr std::uint32_t checkpoint_version = 3;  // 2: linear::state carries the rolling moment; 3: parallel_bond::state its stiffness
 
 namespace detail {
 /// Plain-data values (contact states, params) as raw bytes.

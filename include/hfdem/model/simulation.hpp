@@ -415,7 +415,9 @@ class simulation {
   }
 
   /// The rest of pair_kinematics (relative motion over step_dt, radii, mass), after pair_geometry.
-  [[gnu::always_inline]] inline void pair_motion(std::uint32_t i, std::uint32_t j, S step_dt, kinematics& k) const {
+  /// need_mass = false leaves k.mass 0 (for a law whose uses_mass says it does not read it).
+  [[gnu::always_inline]] inline void pair_motion(std::uint32_t i, std::uint32_t j, S step_dt, kinematics& k,
+                                                 bool need_mass = true) const {
     const vec_t& xa = particles.position[i];
     const vec_t& xb = particles.position[j];
     const S ra = particles.radius[i], rb = particles.radius[j];
@@ -430,7 +432,7 @@ class simulation {
     k.radius_a = ra;
     k.radius_b = rb;
     const S ma = particles.inertial_mass[i], mb = particles.inertial_mass[j];
-    k.mass = ma * mb / (ma + mb);
+    k.mass = need_mass ? ma * mb / (ma + mb) : S(0);
     k.dt = step_dt;
     k.thickness = particles.thickness;
     k.wall = false;
@@ -586,6 +588,9 @@ class simulation {
     any_failure_ = false;
     const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(contacts.size());
     bool fail = false;
+    // The effective mass costs a division per contact; only dashpots read it.
+    bool need_mass = true;
+    if constexpr (contact::SaysIfItUsesMass<contact_law>) need_mass = contact_law::uses_mass(settings.contact);
 #pragma omp parallel for schedule(static) reduction(|| : fail) if (nc > 2048)
     for (std::ptrdiff_t c = 0; c < nc; ++c) {
       if (contacts.flags[c] & contact_replaced) continue;
@@ -601,7 +606,7 @@ class simulation {
           continue;
         }
       }
-      pair_motion(i, j, dt, k);
+      pair_motion(i, j, dt, k, need_mass);
       const auto f = compute_quiet<contact_law>(settings.contact, contacts.state[c], k);
       store(contacts, c, k, f, particles.position[i], particles.position[j]);
       fail = fail || f.failure != failure_mode::none;
