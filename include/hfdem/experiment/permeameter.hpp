@@ -18,6 +18,7 @@
 /// normal force at the in-situ stress").
 #pragma once
 #include <hfdem/core/error.hpp>
+#include <hfdem/flow/aperture/per_joint_set.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
@@ -128,6 +129,41 @@ permeameter_result measure_permeability(const Sim& sim, double x0, double x1, do
   r.mean_aperture = w.empty() ? 0.0 : ws / double(w.size());
   r.domains = cf.network().num_domains();
   r.pipes = cf.network().num_pipes();
+  return r;
+}
+
+/// What the fracture permeameter measured.
+struct fracture_permeameter_result {
+  double permeability = 0;         ///< k_f [m^2], Darcy over the fracture's cross-section w_h t
+  double permeability_md = 0;      ///< k_f [md]
+  double hydraulic_aperture = 0;   ///< w_h [m] the cross-section is taken with
+  permeameter_result with_fracture{};     ///< the specimen with the fracture's pipes at w_f
+  permeameter_result without_fracture{};  ///< the same specimen, the fracture's pipes on the base law
+};
+
+/// \brief Permeability of one natural fracture (joint set `set`) lying along the flow: the
+/// permeameter runs twice on the same specimen, with the set's pipes at their fracture aperture
+/// (lp) and with them on the base law (the matrix alone), and the fracture's share of the flow is
+/// its Darcy permeability over its own cross-section: k_f = (k_with - k_without) H / w_h, H the
+/// specimen height (flow/fracture_permeability.hpp; docs/flow.md "Natural-fracture permeability").
+template <class BaseLaw, class Sim>
+fracture_permeameter_result measure_fracture_permeability(const Sim& sim, double x0, double x1, double y0, double y1,
+                                                          const typename flow::per_joint_set<BaseLaw>::params& lp,
+                                                          std::size_t set, double hydraulic_aperture,
+                                                          const permeameter_params& p = {}) {
+  require_positive("hydraulic_aperture", hydraulic_aperture);
+  if (set >= lp.fracture_aperture.size() || !(lp.fracture_aperture[set] > 0))
+    throw_invalid("fracture_aperture of the measured set", set < lp.fracture_aperture.size() ? lp.fracture_aperture[set] : 0.0,
+                  "(0, 1) m: the measured joint set needs a fracture aperture");
+  using law = flow::per_joint_set<BaseLaw>;
+  fracture_permeameter_result r;
+  r.hydraulic_aperture = hydraulic_aperture;
+  r.with_fracture = measure_permeability<law>(sim, x0, x1, y0, y1, lp, p);
+  typename law::params matrix_only = lp;
+  matrix_only.fracture_aperture[set] = 0;
+  r.without_fracture = measure_permeability<law>(sim, x0, x1, y0, y1, matrix_only, p);
+  r.permeability = (r.with_fracture.permeability - r.without_fracture.permeability) * (y1 - y0) / hydraulic_aperture;
+  r.permeability_md = r.permeability / millidarcy;
   return r;
 }
 

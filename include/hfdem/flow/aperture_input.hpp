@@ -21,6 +21,7 @@ struct aperture_input {
   bool bond_intact = true;   ///< the contact still carries an intact bond
   bool joint = false;        ///< smooth-joint contact (F and g measured along the joint normal)
   pipe_class cls = pipe_class::matrix;  ///< matrix or natural-fracture pipe
+  std::uint32_t joint_set = 0;  ///< joint set of a smooth-joint pipe (simulation::joint_sets index)
 };
 
 }  // namespace hfdem::flow

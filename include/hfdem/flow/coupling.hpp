@@ -878,6 +878,7 @@ class coupled_flow {
         } else {
           const auto& js = sim_.joints.state[c];
           in.normal_force = sim_.joints.fn[c];
+          in.joint_set = sim_.joint_set_of[c];
           if constexpr (contact::BondLaw<joint_law, D, S>) in.bond_intact = joint_law::intact(js);
           else in.bond_intact = false;
           if constexpr (requires { js.un; js.ud; }) in.gap = js.un - js.ud;  // opening along n_j since install

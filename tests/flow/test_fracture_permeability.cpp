@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+// Natural-fracture permeability (issue 20 item 3; flow/fracture_permeability.hpp): a fracture of
+// set permeability k_f turned into pipe apertures by the documented rule is measured back by the
+// permeameter on a bonded specimen holding one fracture along the flow.
+#include <doctest/doctest.h>
+
+#include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem/experiment/permeameter.hpp>
+#include <hfdem/flow/aperture/constant_aperture.hpp>
+#include <hfdem/flow/aperture/per_joint_set.hpp>
+#include <hfdem/flow/fracture_permeability.hpp>
+#include <hfdem/specimen/joints.hpp>
+
+#include <cmath>
+#include <memory>
+
+namespace ex = hfdem::experiment;
+namespace fl = hfdem::flow;
+using hfdem::vec;
+using hfdem::dim2;
+
+TEST_CASE("fracture permeability: w_h = sqrt(12 k) and the pipe aperture scales by the chain's cube root") {
+  CHECK(fl::hydraulic_aperture(200 * ex::millidarcy) == doctest::Approx(std::sqrt(12 * 200 * 9.869233e-16)).epsilon(1e-15));
+  CHECK(fl::hydraulic_aperture(200 * ex::millidarcy) == doctest::Approx(1.5390e-6).epsilon(1e-4));
+  // w_h^3 / 12 = k w_h (transmissivity per unit depth, cubic law)
+  const double k = 2 * ex::millidarcy, w = fl::hydraulic_aperture(k);
+  CHECK(w * w * w / 12 == doctest::Approx(k * w).epsilon(1e-12));
+  CHECK(fl::fracture_pipe_aperture(k, 0.08, 0.01) == doctest::Approx(2 * w).epsilon(1e-12));
+  CHECK_THROWS_WITH_AS(fl::hydraulic_aperture(-1.0), doctest::Contains("fracture_permeability"), hfdem::invalid_parameter);
+  CHECK_THROWS_WITH_AS(fl::fracture_pipe_aperture(k, 0.0, 1.0), doctest::Contains("chain_length"), hfdem::invalid_parameter);
+  fl::per_joint_set<fl::constant_aperture>::params bad{.fracture_aperture = {1e-6, -1e-6}};
+  CHECK_THROWS_WITH_AS(bad.validate(), doctest::Contains("fracture_aperture[1]"), hfdem::invalid_parameter);
+}
+
+TEST_CASE("fracture permeability: per_joint_set gives a fracture's pipes w_f (+ opening) and every other pipe the base law") {
+  using law = fl::per_joint_set<fl::constant_aperture>;
+  const law::params p{.base = {.aperture = 1e-7}, .fracture_aperture = {0.0, 2e-6}, .tension_multiplier = 0.5};
+  fl::aperture_input<double> in{};
+  CHECK(law::aperture(p, in) == 1e-7);  // matrix pipe
+  in.joint = true;
+  in.joint_set = 0;
+  CHECK(law::aperture(p, in) == 1e-7);  // a set without w_f (a notch) keeps the base law
+  in.joint_set = 1;
+  in.gap = -1e-6;
+  CHECK(law::aperture(p, in) == 2e-6);  // closed fracture pipe
+  in.gap = 4e-6;
+  CHECK(law::aperture(p, in) == doctest::Approx(2e-6 + 0.5 * 4e-6));  // opened: w_f + m_w g
+  in.joint_set = 7;
+  CHECK(law::aperture(p, in) == 1e-7);  // beyond the table
+}
+
+TEST_CASE("fracture permeability: the permeameter on a specimen with one fracture along the flow measures the set k_f within 10 %") {
+  // A 4 cm mortar specimen (the coarse R3 resolution of a 10 cm sample, r_min 0.75 mm) at 1 MPa,
+  // a horizontal fracture across it slightly off the mid-line, SPEC R5's three permeabilities.
+  auto sim = std::make_unique<ex::hf_simulation>();
+  ex::hf_specimen_report rep;
+  const auto& mat = hfdem::specimen::material_by_name("mortar");
+  const auto g = ex::hf_genesis_params(0.04, 0.75e-3, 3);
+  const auto v = ex::build_hf_specimen(*sim, mat, g, 1e6, 1e6, rep, [](const auto&) {});
+  const auto box = hfdem::specimen::box_of(*sim, v);
+  const double ym = 0.5 * (box.y0 + box.y1) + 0.137e-3;
+  const auto jr = hfdem::specimen::install_joint_segment(*sim, vec<dim2, double>(box.x0 - 1e-3, ym),
+                                                         vec<dim2, double>(box.x1 + 1e-3, ym),
+                                                         hfdem::specimen::notch_joint_params(mat), 1e-9);
+  REQUIRE(jr.contacts > 10);
+  const double chain = fl::joint_chain_length(*sim, jr.set);
+  const double mean_r = ex::mean_radius(*sim);
+  const double length = (box.x1 - box.x0) - 2 * mean_r;  // between the reservoir lines (permeameter)
+  CHECK(chain / length > 1.0);  // a zig-zag chain of contacts is longer than the straight line
+  CHECK(chain / length < 2.5);
+  for (double k_md : {0.02, 2.0, 200.0}) {
+    CAPTURE(k_md);
+    const double kf = k_md * ex::millidarcy, wh = fl::hydraulic_aperture(kf);
+    fl::per_joint_set<fl::constant_aperture>::params lp{.base = {.aperture = 0.02 * wh}};
+    lp.fracture_aperture.assign(sim->joint_sets.size(), 0.0);
+    lp.fracture_aperture[jr.set] = fl::fracture_pipe_aperture(kf, chain, length);
+    const auto r = ex::measure_fracture_permeability<fl::constant_aperture>(*sim, box.x0, box.x1, box.y0, box.y1, lp,
+                                                                           jr.set, wh);
+    CAPTURE(r.permeability_md);
+    CHECK(r.without_fracture.permeability > 0);
+    CHECK(r.with_fracture.permeability > 10 * r.without_fracture.permeability);  // the fracture carries the flow
+    CHECK(std::abs(r.permeability / kf - 1) < 0.10);
+  }
+}
