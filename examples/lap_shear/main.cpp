@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: MIT
+// lap_shear: the simulated aluminium lap-shear test that calibrates the natural-fracture
+// fillings (SPEC.md §5, MODEL.md §4.4, lab/lap_shear.hpp; docs/lap_shear.md).
+//   lap_shear --filling brown_glue|black_glue|cement|white_glue [--out DIR] [--seed N]
+//             [--rate r] [--rate-check] [--fillings-dir D] [--quiet]
+//   lap_shear --filling NAME --fit [--save] [--ten-ratio x] [--out DIR] [--seed N] ...
+// Without --fit: runs the test with the filling's fitted file (D/NAME.toml, default
+// examples/lap_shear/fillings) and reports tau = F_max / A against the filling's tau_0.
+// --fit: finds sj_coh (sj_ten = --ten-ratio x sj_coh, default 1; sj_fric = 0.698, sj_fa = 0)
+// whose lap-shear strength is tau_0 within 5 % (Boost.Math bracket_and_solve_root on the
+// measured tau, lab/lap_shear_fit.hpp); writes DIR/NAME.toml and, with --save, D/NAME.toml.
+// --rate-check: the same joint again at half the rate; summary.json gets the change of tau.
+// Writes DIR/summary.json (shear_strength_MPa, target_MPa, relative_error, joint, settings),
+// DIR/force_displacement.csv, DIR/force_displacement.png (tools/lap_shear_plot.py) and
+// DIR/lap_shear.vtp (discs at the end of the test) and DIR/joints.vtp (the contacts).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <hfdem/io/atomic_file.hpp>
+#include <hfdem/io/csv.hpp>
+#include <hfdem/io/pictures.hpp>
+#include <hfdem/io/simulation_output.hpp>
+#include <hfdem/lab/filling.hpp>
+#include <hfdem/lab/lap_shear.hpp>
+#include <hfdem/lab/lap_shear_fit.hpp>
+
+#include "filling_file.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+using namespace hfdem;
+namespace fs = std::filesystem;
+using model = specimen::genesis_model;
+using joint_params = contact::smooth_joint<dim2, double>::params;
+
+namespace {
+
+void write_history(const std::string& path, const lab::lap_shear_result& r) {
+  io::csv_writer w(path, {"step", "displacement_mm", "force_kN", "shear_stress_MPa", "joint_force_kN", "interface_force_kN",
+                          "joints_broken", "joints_slipping"});
+  for (const auto& s : r.history)
+    w.row(double(s.step), s.displacement * 1e3, s.force / 1e3, s.shear_stress / 1e6, s.joint_force / 1e3, s.interface_force / 1e3,
+          double(s.joints_broken), double(s.joints_slipping));
+  w.close();
+}
+
+nlohmann::json joint_json(const joint_params& j) {
+  return {{"sj_kn", j.sj_kn},     {"sj_ks", j.sj_ks},     {"sj_ten", j.sj_ten},   {"sj_coh", j.sj_coh},
+          {"sj_fa", j.sj_fa},     {"sj_fric", j.sj_fric}, {"sj_da", j.sj_da},     {"sj_rmul", j.sj_rmul},
+          {"sj_bonded", j.sj_bonded}};
+}
+
+nlohmann::json test_json(const lab::lap_shear_result& r) {
+  return {{"shear_strength_MPa", r.shear_strength / 1e6},
+          {"peak_force_kN", r.peak_force / 1e3},
+          {"peak_displacement_mm", r.peak_displacement * 1e3},
+          {"joint_force_at_peak_kN", r.history[r.peak_index].joint_force / 1e3},
+          {"interface_force_at_peak_kN", r.history[r.peak_index].interface_force / 1e3},
+          {"stiffness_N_per_m", std::isfinite(r.stiffness) ? nlohmann::json(r.stiffness) : nlohmann::json()},
+          {"joint_breaks_shear", r.joint_breaks_shear},
+          {"joint_breaks_tension", r.joint_breaks_tension},
+          {"plate_breaks", r.plate_breaks},
+          {"stop_reason", lab::to_string(r.reason)},
+          {"loading_cycles", r.steps}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Simulated lap-shear test of a natural-fracture filling (SPEC.md §5, docs/lap_shear.md)"};
+  std::string filling_name, out = "lap_shear_out", fillings_dir = examples::default_fillings_dir().string();
+  bool fit = false, save = false, rate_check = false, quiet = false;
+  lab::lap_shear_params p;
+  double ten_ratio = 1;
+  app.add_option("--filling", filling_name, "brown_glue, black_glue, cement or white_glue")->required();
+  app.add_option("--out", out, "output directory (default lap_shear_out)");
+  app.add_option("--seed", p.seed, "packing seed (default 1)");
+  app.add_option("--rate", p.rate, "grip separation per cycle / (sj_coh / sj_ks) (default 1e-4)");
+  app.add_flag("--rate-check", rate_check, "also run at half the rate and report the change of tau");
+  app.add_option("--fillings-dir", fillings_dir, "directory of the fitted NAME.toml files");
+  app.add_flag("--fit", fit, "fit sj_coh (and sj_ten) to the filling's tau_0");
+  app.add_flag("--save", save, "--fit: also write the fitted file into --fillings-dir");
+  app.add_option("--ten-ratio", ten_ratio, "--fit: sj_ten / sj_coh (default 1)");
+  app.add_flag("--quiet,-q", quiet, "no progress output");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const auto t_start = std::chrono::steady_clock::now();
+    const auto& row = lab::filling_by_name(filling_name);
+    p.validate();
+    if (save && !fit) throw invalid_parameter("hfdem: parameter '--save' needs --fit");
+    fs::create_directories(out);
+
+    // The joint: the fitted file's, or the start of a fit (MODEL.md §4.4 stiffness of the
+    // mortar matrix at this resolution, interface friction, sj_coh = tau_0 as a placeholder).
+    joint_params joint{};
+    lab::filling file{};
+    if (!fit) {
+      file = examples::load_filling(filling_name, fillings_dir);
+      joint = file.joint;
+    } else {
+      const auto k = lab::matrix_joint_stiffness(specimen::material_by_name("mortar"), p.r_min, p.ratio);
+      joint.sj_kn = k.sj_kn;
+      joint.sj_ks = k.sj_ks;
+      joint.sj_fric = lab::interface_friction;
+      joint.sj_fa = 0;
+      joint.sj_da = 0;
+      joint.sj_coh = row.target;
+      joint.sj_ten = ten_ratio * row.target;
+      joint.sj_bonded = true;
+    }
+
+    simulation<model> prepared;
+    const auto spec = lab::build_lap_shear(prepared, p, joint);
+    if (!quiet)
+      std::fprintf(stderr, "lap_shear %s: %zu discs, %zu joints (sum A_j / A = %.4f), %zu plate bonds\n",
+                   filling_name.c_str(), prepared.particles.size(), spec.joint_contacts,
+                   spec.joint_area / spec.overlap_area, spec.plate_bonds);
+
+    std::optional<lab::lap_shear_fit_result> fitted;
+    if (fit) {
+      lab::lap_shear_fit_params fp{.target = row.target, .ten_ratio = ten_ratio};
+      fitted = lab::fit_lap_shear(prepared, spec, p, fp, [&](const lab::lap_shear_evaluation& e) {
+        if (!quiet)
+          std::fprintf(stderr, "lap_shear --fit %s: sj_coh %.6g MPa sj_ten %.6g MPa -> tau %.6g MPa (target %.6g)\n",
+                       filling_name.c_str(), e.sj_coh / 1e6, e.sj_ten / 1e6, e.shear_strength / 1e6, row.target / 1e6);
+      });
+      joint = fitted->joint;
+    }
+
+    // The reported run (with --fit: the fitted joint again, bit-identical to its evaluation).
+    simulation<model> sim = prepared;
+    sim.joint_sets[spec.joint_set] = joint;
+    sim.joint_sets[spec.joint_set].joint_normal = prepared.joint_sets[spec.joint_set].joint_normal;
+    const auto res = lab::run_lap_shear(sim, spec, p);
+    const double err = (res.shear_strength - row.target) / row.target;
+
+    nlohmann::json j;
+    j["filling"] = filling_name;
+    j["shear_strength_MPa"] = res.shear_strength / 1e6;
+    j["target_MPa"] = row.target / 1e6;
+    j["relative_error"] = err;
+    j["within_5_percent"] = std::abs(err) <= 0.05;
+    j["joint"] = joint_json(joint);
+    j["test"] = test_json(res);
+    j["seed"] = p.seed;
+    j["specimen"] = {{"discs", sim.particles.size()},
+                     {"discs_bottom", spec.discs_bottom},
+                     {"discs_top", spec.discs_top},
+                     {"joint_contacts", spec.joint_contacts},
+                     {"joint_area_m2", spec.joint_area},
+                     {"overlap_area_m2", spec.overlap_area},
+                     {"joint_area_ratio", spec.joint_area / spec.overlap_area},
+                     {"plate_bonds", spec.plate_bonds},
+                     {"genesis_cycles", spec.genesis.cycles},
+                     {"release_ufr", spec.release.ufr}};
+    j["settings"] = {{"overlap_length_m", p.overlap_length},   {"plate_length_m", p.plate_length},
+                     {"plate_thickness_m", p.plate_thickness}, {"grip_length_m", p.grip_length},
+                     {"r_min_m", p.r_min},                     {"ratio", p.ratio},
+                     {"plate_emod_Pa", p.plate_emod},          {"plate_strength_Pa", p.plate_strength},
+                     {"sigma0_Pa", p.sigma0},                  {"rate", p.rate},
+                     {"speed_m_per_cycle", res.speed},         {"ramp_steps", p.ramp_steps},
+                     {"post_peak_fraction", p.post_peak_fraction}, {"record_interval", p.record_interval},
+                     {"thickness_m", double(sim.particles.thickness)}};
+    if (fit) {
+      nlohmann::json ev = nlohmann::json::array();
+      for (const auto& e : fitted->evaluations)
+        ev.push_back({{"sj_coh", e.sj_coh}, {"sj_ten", e.sj_ten}, {"shear_strength_MPa", e.shear_strength / 1e6}});
+      j["fit"] = {{"evaluations", ev}, {"ten_ratio", ten_ratio}, {"accepted", fitted->accepted},
+                  {"tolerance", 0.05}, {"solver", "boost::math::tools::bracket_and_solve_root (TOMS 748)"}};
+    } else {
+      j["filling_file"] = (fs::path(fillings_dir) / (filling_name + ".toml")).string();
+    }
+    if (rate_check) {
+      auto half = p;
+      half.rate = 0.5 * p.rate;
+      simulation<model> s2 = prepared;
+      s2.joint_sets[spec.joint_set] = sim.joint_sets[spec.joint_set];
+      const auto r2 = lab::run_lap_shear(s2, spec, half);
+      j["rate_check"] = {{"rate", p.rate},
+                         {"shear_strength_MPa", res.shear_strength / 1e6},
+                         {"half_rate", half.rate},
+                         {"half_rate_shear_strength_MPa", r2.shear_strength / 1e6},
+                         {"relative_change", (r2.shear_strength - res.shear_strength) / res.shear_strength}};
+      write_history((fs::path(out) / "force_displacement_half_rate.csv").string(), r2);
+    }
+    j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    io::write_file_atomic((fs::path(out) / "summary.json").string(), j.dump(2) + "\n");
+
+    const std::string csv = (fs::path(out) / "force_displacement.csv").string();
+    write_history(csv, res);
+    io::particles_polydata(sim).write((fs::path(out) / "lap_shear.vtp").string());
+    io::contacts_polydata(sim).write((fs::path(out) / "joints.vtp").string());
+    if (fit) {
+      lab::filling f{.name = filling_name, .joint = joint, .target = row.target, .shear_strength = res.shear_strength,
+                     .relative_error = err, .seed = p.seed};
+      const std::string note = "hfdem filling " + filling_name + ": smooth-joint parameters fitted by lap_shear --fit " +
+                               "--seed " + std::to_string(p.seed) + " (docs/lap_shear.md); PFC names, SI units";
+      examples::write_filling(fs::path(out) / (filling_name + ".toml"), f, note);
+      if (save) examples::write_filling(fs::path(fillings_dir) / (filling_name + ".toml"), f, note);
+    }
+    io::make_picture({csv, "--summary", (fs::path(out) / "summary.json").string(), "--out",
+                      (fs::path(out) / "force_displacement.png").string()},
+                     {.script = std::string(HFDEM_SOURCE_DIR) + "/tools/lap_shear_plot.py", .quiet = quiet});
+
+    std::printf("%s: tau = %.4f MPa (target %.4g MPa, error %+.2f %%), sj_coh %.6g MPa, sj_ten %.6g MPa%s\n",
+                filling_name.c_str(), res.shear_strength / 1e6, row.target / 1e6, 100 * err, joint.sj_coh / 1e6,
+                joint.sj_ten / 1e6, fit ? (fitted->accepted ? "; fit accepted" : "; fit NOT accepted") : "");
+    if (fit && !fitted->accepted) return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lap_shear: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
