@@ -16,7 +16,8 @@
 //   sj_fa = ..., sj_fric = ..., sj_da = ..., sj_rmul = ...   # [deg], [-], [deg], [-]
 //   sj_bonded = true
 //   [lap_shear]                           # the fit's record
-//   target_MPa = ..., shear_strength_MPa = ..., relative_error = ..., seed = N (integer)
+//   target_MPa = ..., shear_strength_MPa = ... (mean over the seeds), relative_error = ...,
+//   seed = N (integer, the first packing seed), per_seed_MPa = [...] (tau of seeds N, N + 1, ...)
 //
 // Every defect is an hfdem::invalid_parameter naming the file and the key: a missing key, an
 // unknown key, a value of the wrong type, an out-of-range value, a file whose name differs.
@@ -130,7 +131,7 @@ inline lab::filling parse_filling(std::string_view text, const std::string& file
 
   const std::string ls = "lap_shear.";
   const auto& l = detail::need_table(doc, "lap_shear", file);
-  detail::only_keys(l, {"target_MPa", "shear_strength_MPa", "relative_error", "seed"}, file, ls);
+  detail::only_keys(l, {"target_MPa", "shear_strength_MPa", "relative_error", "seed", "per_seed_MPa"}, file, ls);
   f.target = need_float(l, "target_MPa", file, ls) * 1e6;
   f.shear_strength = need_float(l, "shear_strength_MPa", file, ls) * 1e6;
   f.relative_error = need_float(l, "relative_error", file, ls);
@@ -138,6 +139,12 @@ inline lab::filling parse_filling(std::string_view text, const std::string& file
   if (!sd.is_integer() || sd.as_integer()->get() < 0)
     detail::filling_error(file, ls + "seed", "must be a non-negative integer");
   f.seed = std::uint64_t(sd.as_integer()->get());
+  const auto& ps = detail::need(l, "per_seed_MPa", file, ls);
+  if (!ps.is_array()) detail::filling_error(file, ls + "per_seed_MPa", "must be an array of floats");
+  for (const auto& e : *ps.as_array()) {
+    if (!e.is_floating_point()) detail::filling_error(file, ls + "per_seed_MPa", "must be an array of floats");
+    f.per_seed.push_back(e.as_floating_point()->get() * 1e6);
+  }
   try {
     f.validate();
   } catch (const invalid_parameter& e) {
@@ -176,6 +183,9 @@ inline std::string filling_toml(const lab::filling& f, std::string_view comment 
                 {"shear_strength_MPa", f.shear_strength / 1e6},
                 {"relative_error", f.relative_error},
                 {"seed", std::int64_t(f.seed)}};
+  toml::array per;
+  for (double t : f.per_seed) per.push_back(t / 1e6);
+  l.insert("per_seed_MPa", per);
   toml::table doc{{"name", f.name}, {"smooth_joint", j}, {"lap_shear", l}};
   std::ostringstream os;
   for (std::size_t pos = 0; pos < comment.size();) {

@@ -29,6 +29,9 @@ lab::filling sample() {
   f.shear_strength = 2.0123456789012345e6;
   f.relative_error = (f.shear_strength - f.target) / f.target;
   f.seed = 7;
+  f.per_seed = {2.0e6, 2.0246913578024690e6};
+  f.shear_strength = 0.5 * (f.per_seed[0] + f.per_seed[1]);
+  f.relative_error = (f.shear_strength - f.target) / f.target;
   return f;
 }
 
@@ -57,6 +60,7 @@ TEST_CASE("filling file: the four fitted filling files load by name, valid and w
     CHECK(f.joint.sj_fric == lab::interface_friction);  // SPEC.md §5
     CHECK(f.joint.sj_bonded);
     CHECK(f.joint.sj_coh > 0);
+    CHECK(f.per_seed.size() >= 3);  // a mean over packings, not one packing
   }
   // Stronger fillings have stronger joints.
   CHECK(examples::load_filling("brown_glue").joint.sj_coh < examples::load_filling("black_glue").joint.sj_coh);
@@ -78,6 +82,8 @@ TEST_CASE("filling file: a filling file reads back bit-identical") {
   CHECK(g.seed == f.seed);
   CHECK(g.relative_error == f.relative_error);
   CHECK(g.shear_strength == doctest::Approx(f.shear_strength).epsilon(1e-15));  // stored in MPa
+  REQUIRE(g.per_seed.size() == 2);
+  CHECK(g.per_seed[1] == doctest::Approx(f.per_seed[1]).epsilon(1e-15));
   CHECK(text_of(g) == text_of(f));  // and writes the same text again
 }
 
@@ -101,6 +107,8 @@ TEST_CASE("filling file: filling-file defects name the file and the key") {
   has(error_of(replace(good, "sj_bonded = true", "sj_bonded = 1")), {"bad.toml", "'smooth_joint.sj_bonded'", "boolean"});
   has(error_of(replace(good, "sj_da = 0.0", "sj_da = 0")), {"bad.toml", "'smooth_joint.sj_da'", "float", "integer"});
   has(error_of(replace(good, "sj_da = 0.0", "sj_da = \"none\"")), {"bad.toml", "'smooth_joint.sj_da'", "string"});
+  has(error_of(replace(good, "per_seed_MPa = [", "per_seed_MPa = [ 1, ")), {"bad.toml", "'lap_shear.per_seed_MPa'", "array of floats"});
+  has(error_of(replace(good, "per_seed_MPa = [", "per_seed_MPa = [ 9.0, ")), {"bad.toml", "mean of per_seed"});
   // out-of-range values and unknown names
   has(error_of(replace(good, "sj_fric = ", "sj_fric = -")), {"bad.toml", "'sj_fric'"});
   has(error_of(replace(good, "name = \"cement\"", "name = \"epoxy\"")), {"bad.toml", "'name'", "epoxy", "white_glue"});

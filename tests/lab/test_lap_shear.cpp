@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace hfdem;
 using model = specimen::genesis_model;
@@ -19,61 +20,83 @@ using joint_params = contact::smooth_joint<dim2, double>::params;
 
 namespace {
 
-/// The example's default specimen (lap_shear with no options), built once per process with the
-/// brown-glue file's joint; the joint set's parameters are replaced per run.
-struct prepared_specimen {
+/// The example's default specimens (lap_shear with no options: seeds 1, 2, ...), built once per
+/// process (the first `n` asked for) with the brown-glue file's joint; the joint set's
+/// parameters are replaced per run.
+struct prepared_specimens {
   lab::lap_shear_params p{};
-  simulation<model> sim;
-  lab::lap_shear_specimen s;
-  prepared_specimen() { s = lab::build_lap_shear(sim, p, examples::load_filling("brown_glue").joint); }
+  std::vector<simulation<model>> sims;
+  std::vector<lab::lap_shear_specimen> specs;
+  void ensure(std::size_t n) {
+    const auto joint = examples::load_filling("brown_glue").joint;
+    while (sims.size() < n) {
+      auto pk = p;
+      pk.seed = p.seed + sims.size();
+      sims.emplace_back();
+      specs.push_back(lab::build_lap_shear(sims.back(), pk, joint));
+    }
+  }
 };
-const prepared_specimen& prepared() {
-  static const prepared_specimen ps;
+prepared_specimens& prepared(std::size_t n = 1) {
+  static prepared_specimens ps;
+  ps.ensure(n);
   return ps;
 }
 
-lab::lap_shear_result run_with(const joint_params& j, const lab::lap_shear_params* params = nullptr) {
-  const auto& ps = prepared();
-  simulation<model> sim = ps.sim;
-  const auto normal = sim.joint_sets[ps.s.joint_set].joint_normal;
-  sim.joint_sets[ps.s.joint_set] = j;
-  sim.joint_sets[ps.s.joint_set].joint_normal = normal;
-  return lab::run_lap_shear(sim, ps.s, params ? *params : ps.p);
+lab::lap_shear_result run_with(const joint_params& j, const lab::lap_shear_params* params = nullptr, std::size_t k = 0) {
+  auto& ps = prepared(k + 1);
+  simulation<model> sim = ps.sims[k];
+  const auto normal = sim.joint_sets[ps.specs[k].joint_set].joint_normal;
+  sim.joint_sets[ps.specs[k].joint_set] = j;
+  sim.joint_sets[ps.specs[k].joint_set].joint_normal = normal;
+  return lab::run_lap_shear(sim, ps.specs[k], params ? *params : ps.p);
 }
 
 void check_filling(const std::string& name) {
   CAPTURE(name);
   const auto f = examples::load_filling(name);
-  const auto r = run_with(f.joint);
+  const std::size_t n = f.per_seed.size();
+  REQUIRE(f.seed == 1);
+  auto& ps = prepared(n);
+  double mean = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    CAPTURE(k);
+    const auto r = run_with(f.joint, nullptr, k);
+    mean += r.shear_strength / double(n);
+    // The file records this run (same specimen, same joint): bit-identical is expected, 1e-9 allowed.
+    CHECK(r.shear_strength == doctest::Approx(f.per_seed[k]).epsilon(1e-9));
+    // tau = F_max / A recomputed from the record.
+    double fmax = 0;
+    for (const auto& s : r.history) fmax = std::max(fmax, s.force);
+    CHECK(r.shear_strength == doctest::Approx(fmax / ps.specs[k].overlap_area).epsilon(1e-14));
+    CHECK(r.peak_force == fmax);
+    // The plates stay elastic; every joint bond breaks, in shear (the interface is sheared).
+    CHECK(r.plate_breaks == 0);
+    CHECK(r.joint_breaks_shear == ps.specs[k].joint_contacts);
+    CHECK(r.reason == lab::lap_shear_stop::post_peak_drop);
+    // Shear lag: the first joint to break sits in an outer quarter of the overlap.
+    CHECK((r.first_break_along < 0.25 || r.first_break_along > 0.75));
+    // Quasi-static before the peak: at half the peak load the force at the grips is the force
+    // across the interface within 3 %.
+    const auto half =
+        std::find_if(r.history.begin(), r.history.end(), [&](const auto& s) { return s.force > 0.5 * fmax; });
+    REQUIRE(half != r.history.end());
+    CHECK(half->interface_force == doctest::Approx(half->force).epsilon(0.03));
+  }
+  // The acceptance of SPEC.md §5 / issue 20: the mean over the seeds within 5 % of tau_0.
   const double target = lab::filling_by_name(name).target;
-  // The acceptance of SPEC.md §5 / issue 20: within 5 % of tau_0.
-  CHECK(std::abs(r.shear_strength - target) <= 0.05 * target);
-  // The file records this run (same specimen, same joint): bit-identical is expected, 1e-9 allowed.
-  CHECK(r.shear_strength == doctest::Approx(f.shear_strength).epsilon(1e-9));
-  // tau = F_max / A recomputed from the record.
-  double fmax = 0;
-  for (const auto& s : r.history) fmax = std::max(fmax, s.force);
-  CHECK(r.shear_strength == doctest::Approx(fmax / prepared().s.overlap_area).epsilon(1e-14));
-  CHECK(r.peak_force == fmax);
-  // The plates stay elastic; every joint bond breaks, in shear (the interface is sheared).
-  CHECK(r.plate_breaks == 0);
-  CHECK(r.joint_breaks_shear + r.joint_breaks_tension == prepared().s.joint_contacts);
-  CHECK(r.reason == lab::lap_shear_stop::post_peak_drop);
-  // Quasi-static before the peak: at half the peak load the force at the grips is the force
-  // across the interface within 3 %.
-  const auto half = std::find_if(r.history.begin(), r.history.end(), [&](const auto& s) { return s.force > 0.5 * fmax; });
-  REQUIRE(half != r.history.end());
-  CHECK(half->interface_force == doctest::Approx(half->force).epsilon(0.03));
+  CHECK(std::abs(mean - target) <= 0.05 * target);
+  CHECK(mean == doctest::Approx(f.shear_strength).epsilon(1e-9));
 }
 
 }  // namespace
 
-TEST_CASE("lap shear: the fitted brown and black glue reproduce tau_0 within 5 %") {
+TEST_CASE("lap shear: the fitted brown and black glue reproduce tau_0 within 5 % (mean of the seeds)") {
   check_filling("brown_glue");
   check_filling("black_glue");
 }
 
-TEST_CASE("lap shear: the fitted cement and white glue reproduce tau_0 within 5 %") {
+TEST_CASE("lap shear: the fitted cement and white glue reproduce tau_0 within 5 % (mean of the seeds)") {
   check_filling("cement");
   check_filling("white_glue");
 }
@@ -97,10 +120,10 @@ TEST_CASE("lap shear: the elastic stiffness is the joints' in series with the pl
   // rigid plates). So K < K_j, and K -> K_j as the joints soften against the plates: with the
   // joints 20 x softer (loaded 4 x slower: the plates' mass on the softer joints is a slower
   // mode) the plates' share of the compliance drops from more than half to about a tenth.
-  const auto& ps = prepared();
+  auto& ps = prepared();
   auto j = examples::load_filling("cement").joint;
   const auto stiff = run_with(j);
-  const double kj = j.sj_ks * ps.s.joint_area;
+  const double kj = j.sj_ks * ps.specs[0].joint_area;
   REQUIRE(std::isfinite(stiff.stiffness));
   CHECK(stiff.stiffness < 0.6 * kj);
   j.sj_kn /= 20;

@@ -12,9 +12,11 @@
 #include <hfdem/specimen/materials.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hfdem::lab {
 
@@ -74,14 +76,15 @@ inline joint_stiffness matrix_joint_stiffness(const specimen::material& m, doubl
 
 /// \brief A fitted filling: its name, the smooth-joint parameters of a fracture filled with it
 /// (bonded; strengths sj_ten, sj_coh; sj_fric the interface friction) and the lap-shear record
-/// of the fit (target and measured strength, seed).
+/// of the fit (target, the mean measured strength over the packing seeds, each seed's).
 struct filling {
   std::string name;
   contact::smooth_joint<dim2, double>::params joint{};
   double target = 0;          ///< tau_0 of SPEC.md §5 [Pa]
-  double shear_strength = 0;  ///< tau = F_max / A measured by the lap-shear twin with `joint` [Pa]
+  double shear_strength = 0;  ///< mean tau = F_max / A of the lap-shear twin with `joint` over the seeds [Pa]
   double relative_error = 0;  ///< (shear_strength - target) / target [-]
-  std::uint64_t seed = 1;     ///< packing seed of the lap-shear twin [-]
+  std::uint64_t seed = 1;     ///< first packing seed of the lap-shear twin [-]
+  std::vector<double> per_seed;  ///< tau of seeds seed, seed + 1, ... [Pa] (mean: shear_strength)
 
   /// The joint parameters are valid and bonded, the record is consistent.
   void validate() const {
@@ -92,6 +95,14 @@ struct filling {
     require_positive("target", target);
     require_positive("shear_strength", shear_strength);
     require_finite("relative_error", relative_error);
+    if (per_seed.empty()) throw_invalid("per_seed (count)", 0, "[1, inf)");
+    double mean = 0;
+    for (double t : per_seed) {
+      require_positive("per_seed", t);
+      mean += t / double(per_seed.size());
+    }
+    if (std::abs(mean - shear_strength) > 1e-9 * shear_strength)
+      throw_invalid("shear_strength (the mean of per_seed)", shear_strength, "[mean of per_seed]");
   }
 
   /// The joint parameters with the stiffness of the matrix the fracture cuts (MODEL.md §4.4),

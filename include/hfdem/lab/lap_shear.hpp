@@ -243,6 +243,9 @@ struct lap_shear_result {
   std::size_t joint_breaks_shear = 0;
   std::size_t joint_breaks_tension = 0;
   std::size_t plate_breaks = 0;   ///< plate bonds broken during the loading [-] (0: the plates stayed elastic)
+  /// Where the first joint bond broke, as (x - overlap_x0) / L [-] (NaN if none broke): near 0
+  /// or 1 when the shear concentrates at the overlap ends (shear lag, docs/lap_shear.md).
+  double first_break_along = std::numeric_limits<double>::quiet_NaN();
   lap_shear_stop reason = lap_shear_stop::step_cap;
   std::uint64_t steps = 0;
 };
@@ -354,6 +357,8 @@ lap_shear_result run_lap_shear(simulation<M>& sim, const lap_shear_specimen& s, 
   out.stiffness = elastic_stiffness(out.history, out.peak_force);
   for (std::size_t e = cracks0; e < sim.cracks.size(); ++e) {
     const auto& ev = sim.cracks.events[e];
+    if (ev.on_joint && std::isnan(out.first_break_along))
+      out.first_break_along = (double(ev.position.x()) - s.overlap_x0) / (s.overlap_x1 - s.overlap_x0);
     if (!ev.on_joint) ++out.plate_breaks;
     else if (ev.mode == failure_mode::tension) ++out.joint_breaks_tension;
     else ++out.joint_breaks_shear;
