@@ -9,13 +9,12 @@
 ///
 /// Geometry (x along the interface, y across it):
 ///
-///          grip                    top plate                              grip
-///                            +---------------------------------------+ <-|  (moves +x)
+///                            +---------------------------------------+ |->  right grip, moves +x
 ///                            |                                       |
 ///     +----------------------+======== overlap L =======+------------+
-///  |->|                         bottom plate             |
+/// <-|  |                         bottom plate             |
 ///     +--------------------------------------------------+
-///     (moves -x)
+///     left grip, moves -x
 ///
 /// One packing is generated for the whole box (specimen::generate, MODEL.md §6) with the
 /// plate material, the two corners outside the plates are carved away, the contacts whose
