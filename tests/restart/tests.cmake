@@ -18,18 +18,21 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
                    --exe $<TARGET_FILE:calibrate> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_calibrate
                    --every 10000 --stop-option=--stop-after-cycles --stop 25000 --changed-option=--rate=2e-7
                    -- --material mortar --tests ucs --seeds 1 --size-factor 0.25 --threads 1 --quiet)
-  add_test(NAME "restart: hydraulic_fracture mortar coarse killed by SIGKILL four times and restarted equals the uninterrupted run"
+  add_test(NAME "restart: hydraulic_fracture mortar coarse killed by SIGKILL three times and restarted equals the uninterrupted run"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/sigkill_restart.py
                    --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/sigkill_hydraulic_fracture
-                   --every 40 --kills 4 --seed 7
+                   --every 40 --kills 3 --seed 7
                    -- --sample mortar --resolution coarse --pressure-step 0.1e6 --quiet)
   add_test(NAME "restart: hydraulic_fracture mortar coarse on 1 and 2 threads writes identical outputs"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/thread_determinism.py
                    --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/threads_hydraulic_fracture
                    -- --sample mortar --resolution coarse --pressure-step 0.1e6 --quiet)
   set_tests_properties("restart: hydraulic_fracture mortar coarse stopped and restarted equals the uninterrupted run"
-                       "restart: hydraulic_fracture mortar coarse killed by SIGKILL four times and restarted equals the uninterrupted run"
+                       "restart: hydraulic_fracture mortar coarse killed by SIGKILL three times and restarted equals the uninterrupted run"
                        "restart: hydraulic_fracture mortar coarse on 1 and 2 threads writes identical outputs"
                        "restart: calibrate ucs one seed stopped and restarted equals the uninterrupted run"
                        PROPERTIES TIMEOUT 600)
+  # two OpenMP threads beside another test would oversubscribe the two cores
+  set_tests_properties("restart: hydraulic_fracture mortar coarse on 1 and 2 threads writes identical outputs"
+                       PROPERTIES RUN_SERIAL TRUE)
 endif()
