@@ -49,7 +49,11 @@ if(HFDEM_BUILD_TESTS OR HFDEM_BUILD_EXAMPLES OR HFDEM_BUILD_BENCH)
   if(OpenMP_CXX_FOUND)
     target_link_libraries(hfdem_dev INTERFACE OpenMP::OpenMP_CXX)
   endif()
+  # Warnings are errors on the project's own code (issue 23 item 6); HFDEM_WERROR=OFF for a
+  # compiler newer than the one CI uses, whose new warnings should not stop a build.
+  option(HFDEM_WERROR "Treat warnings as errors in the tests, examples and benchmarks" ON)
   target_compile_options(hfdem_dev INTERFACE -Wall -Wextra -Wno-unknown-pragmas
+    $<$<BOOL:${HFDEM_WERROR}>:-Werror>
     $<$<CONFIG:Debug>:-fconcepts-diagnostics-depth=2>)
   find_program(HFDEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(NOT HFDEM_PYTHON)
