@@ -28,6 +28,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
 DPI = 100
 # (width, height) in inches at DPI; pixel size = inches * DPI.
@@ -41,6 +42,10 @@ SIZES_IN = {
 FIGURE_SIZES = {k: (int(round(w * DPI)), int(round(h * DPI))) for k, (w, h) in SIZES_IN.items()}
 DEFAULT_PMAX_MPA = 31.0
 DEFAULT_TMAX_S = 5000.0
+# Crack colours by the `mode` column (include/hfdem/core/crack_log.hpp crack_mode, MODEL.md §3.5):
+# 0 tensile, 1 shear under compression, 2 shear on the tensile side of the envelope.
+CRACK_COLOURS = {0: "red", 1: "darkblue", 2: "darkorange"}
+CRACK_LABELS = {0: "tensile", 1: "shear (compression)", 2: "shear, tensile side"}
 
 # Standard file names of a run's picture set (sweep-grid reads these in each run directory).
 RUN_FILES = {
@@ -326,15 +331,19 @@ def draw_specimen(ax, particles, cracks=None, joints=None, domains=None, pressur
         ax.scatter(d["x_m"], d["y_m"], s=size, facecolors="none", edgecolors="tab:blue", linewidths=0.6)
     if cracks:
         c = read_csv(cracks)
-        mode = c.get("mode", [0.0] * len(next(iter(c.values()))))
+        mode = [int(m) for m in c.get("mode", [0.0] * len(next(iter(c.values()))))]
+        cols = [CRACK_COLOURS.get(m, CRACK_COLOURS[1]) for m in mode]
         if all(k in c for k in ("x1_m", "y1_m", "x2_m", "y2_m")):
             segs = [[(a, b), (e, f)] for a, b, e, f in zip(c["x1_m"], c["y1_m"], c["x2_m"], c["y2_m"])]
-            cols = ["red" if m == 0 else "darkred" for m in mode]
             ax.add_collection(LineCollection(segs, colors=cols, linewidths=1.5))
         else:
             need(c, ["x_m", "y_m"], cracks)
-            cols = ["red" if m == 0 else "darkred" for m in mode]
             ax.scatter(c["x_m"], c["y_m"], s=6, c=cols, marker="s", linewidths=0)
+        # legend: every mode present, with its count (crack_log.hpp crack_mode)
+        handles = [Line2D([0], [0], color=CRACK_COLOURS[m], lw=2, label=f"{CRACK_LABELS[m]} ({mode.count(m)})")
+                   for m in sorted(CRACK_COLOURS) if m in mode]
+        if handles:
+            ax.legend(handles=handles, loc="lower left", fontsize=6, framealpha=0.85)
     ax.set_xticks([])
     ax.set_yticks([])
     if title:

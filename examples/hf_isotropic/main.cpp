@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
         p.sample.name = "mortar_isotropic";
         p.sample.side = 0.15;               // SPEC.md §4 R3b
         p.sample.wellbore_diameter = 0.01;  // SPEC.md §4 R3b
+        p.sample.notch_length = 0;          // R3b: notch_diameters mean diameters (--notch-length: mm)
         p.sample.sigma_H = p.sample.sigma_h = s;
         p.notch_angle_deg = notches[k];
         if (!single) p.extra_notch_angles_deg = {notches[k] + 90.0};   // the pair (SPEC R3b)
@@ -126,6 +127,7 @@ int main(int argc, char** argv) {
         io::json_value j = io::json_value::object();
         j["stress_MPa"] = s / 1e6;
         j["notch_deg"] = notches[k];
+        j["pressure_force_form"] = std::string(hfdem::flow::pressure_force_form_name(p.pressure_force));
         j["breakdown_pressure_MPa"] = pb / 1e6;
         j["breakdown_time_s"] = tb;
         j["stabilised_pressure_MPa"] = ev.stabilised ? io::json_value(ev.stabilised_pressure / 1e6) : io::json_value();

@@ -8,7 +8,10 @@
 //       [--tensile-strength Pa] [--quiet] [--checkpoint-every N|Ts] [--restart DIR/checkpoint.hfdem]
 //       [--stop-after-steps N] [--post-reach-fraction f] [--max-post-reach-fraction f]
 //       [--plateau-fraction f] [--plateau-drift f] (these four, --seed, --resolution, --relaxation,
-//       --volume-cap, --no-cavitation-void, --drained-split: common/hf_options.hpp)
+//       --volume-cap, --no-cavitation-void, --drained-split, --pressure-force exact|thesis,
+//       --notch-length mm, --model default|study: common/hf_options.hpp)
+//       [--no-specimen-tension] [--specimen-tensile-strength Pa] (the direct-tension twin for
+//       the *_specimen criteria keys, experiment/hf_tension_twin.hpp)
 //
 // The run ends once the wellbore pressure has stabilised after the fracture reached a side
 // (hydraulic_fracture.hpp, "Stop"); summary.json's stop_reason says why it ended, and the
@@ -27,14 +30,16 @@
 //
 // Writes DIR/summary.json, DIR/pressure_time.csv (+ pressure.csv for the picture insets),
 // DIR/pressure_time.png (initiation and breakdown marked), DIR/frames/{initiation,breakdown,end}/
-// (particles.csv, cracks.csv, domains.csv, pressure.csv, specimen.png: cracks red, pressure
-// circles) and the VTK series DIR/vtk/*.pvd.
+// (particles.csv, cracks.csv, domains.csv, pressure.csv, specimen.png: cracks coloured by mode
+// with a legend (tensile red, shear under compression dark blue, shear on the tensile side
+// orange), pressure circles) and the VTK series DIR/vtk/*.pvd.
 #include <CLI/CLI.hpp>
 #include <toml++/toml.h>
 
 #include <hfdem/analysis/breakdown_criteria.hpp>
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
+#include <hfdem/experiment/hf_tension_twin.hpp>
 #include <hfdem/experiment/hydraulic_fracture.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
@@ -50,6 +55,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -108,8 +114,7 @@ void write_frame(const frame& f, const ex::hydraulic_fracture& hf, const fs::pat
     for (std::size_t k = 0; k < f.cracks && k < ev.size(); ++k) {
       const auto& e = ev[k];
       const double nx = e.normal[0], ny = e.normal[1], h = 0.5 * e.size, x = e.position[0], y = e.position[1];
-      w.row(double(e.time), x, y, e.mode == failure_mode::shear ? 1.0 : 0.0, x - ny * h, y + nx * h, x + ny * h,
-            y - nx * h);
+      w.row(double(e.time), x, y, double(mode_of(e)), x - ny * h, y + nx * h, x + ny * h, y - nx * h);
     }
   }
   {
@@ -183,7 +188,8 @@ int main(int argc, char** argv) {
   double c_inj = 0;
   std::uint64_t mech = 20, vtk_every = 25, stop_after = 0;
   double pstep = hfdem::experiment::hf_params{}.pressure_step, ufr = 1e-2;
-  bool quiet = false, dry = false;
+  bool quiet = false, dry = false, no_twin = false;
+  double specimen_t = -1;
   example_hf::hf_options shared;  // options shared with hf_isotropic (common/hf_options.hpp)
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
   app.add_option("--out", out, "output directory")->required();
@@ -199,6 +205,9 @@ int main(int argc, char** argv) {
   app.add_option("--ufr", ufr, "network force ratio that ends the mechanical sub-steps");
   app.add_option("--pressure-step", pstep, "target wellbore pressure change per flow step [Pa]");
   app.add_option("--vtk-every", vtk_every, "VTK snapshot every N flow steps (0: none)");
+  app.add_flag("--no-specimen-tension", no_twin, "skip the direct-tension twin (no *_specimen criteria keys)");
+  app.add_option("--specimen-tensile-strength", specimen_t,
+                 "the specimen's own tensile strength [Pa] instead of running the direct-tension twin");
   app.add_flag("--dry-pores", dry, "dry domains are P = 0 sinks until filled (default: saturated at P = 0)");
   example_hf::add_hf_options(app, shared);
   app.add_flag("--quiet,-q", quiet, "no progress output");
@@ -221,8 +230,23 @@ int main(int argc, char** argv) {
     p.dry_pores = dry;
     if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
     if (!params_file.empty()) p.micro = ex::material_from(ex::read_toml_subset(params_file));
+    example_hf::apply_model_preset(shared, p);  // --model study refuses contradicting settings
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
     ex::hydraulic_fracture hf(p);
+    // the specimen's own tensile strength (hf_tension_twin.hpp): the direct-tension twin on the
+    // same micro-parameters, resolution and seed, before the injection (deterministic: a
+    // restarted run computes the same value)
+    std::optional<ex::hf_tension_twin> twin;
+    if (specimen_t >= 0) {
+      twin.emplace();
+      twin->tensile_strength = specimen_t;
+    } else if (!no_twin) {
+      if (!quiet) std::fprintf(stderr, "%s: direct-tension twin (specimen's own tensile strength) ...\n", sample.c_str());
+      twin = ex::run_hf_tension_twin(p);
+      if (!quiet)
+        std::fprintf(stderr, "%s: specimen tensile strength %.3f MPa (%.1f s)\n", sample.c_str(),
+                     twin->tensile_strength / 1e6, twin->wall_time);
+    }
     fs::create_directories(out);
     // output cursors (checkpoint sections run.*); options that change the outputs must match
     const std::string run_options = "vtk_every=" + std::to_string(vtk_every);
@@ -264,7 +288,8 @@ int main(int argc, char** argv) {
                        {"time_s", "wellbore_pressure_MPa", "dt_s", "cracks", "cracks_tensile", "cracks_shear",
                         "wellbore_cracks", "mech_steps", "force_ratio", "sigma_x_MPa", "sigma_y_MPa", "injected_m3",
                         "wellbore_storage_m3", "wellbore_outflow_m3", "boundary_outflow_m3", "tip0_m", "tip1_m",
-                        "front0_m", "front1_m", "max_dV_over_V", "wellbore_void_m3"}, resumed, csv_at);
+                        "front0_m", "front1_m", "max_dV_over_V", "wellbore_void_m3", "cracks_shear_tensile_side"},
+                       resumed, csv_at);
     std::size_t n = hf.records().size();
     if (!resumed) vtk.write(hf.sim(), 0.0);
     ck::checkpoint_schedule schedule(ck_every);
@@ -286,7 +311,7 @@ int main(int argc, char** argv) {
                                   double(r.shear), double(r.wellbore_cracks), double(r.mech_steps), r.ufr,
                                   r.sigma_x / 1e6, r.sigma_y / 1e6, r.injected, r.wellbore_storage,
                                   r.wellbore_outflow, r.boundary_outflow, r.tip[0], r.tip[1], r.front[0], r.front[1],
-                                  r.max_volume_change, r.wellbore_void});
+                                  r.max_volume_change, r.wellbore_void, double(r.shear_tensile_side)});
       if (!f_init.set && r.wellbore_cracks > 0) f_init = capture(h);
       if (r.pressure > pmax) {
         pmax = r.pressure;
@@ -379,8 +404,12 @@ int main(int argc, char** argv) {
     j["plateau_fraction"] = p.plateau_fraction;
     j["plateau_drift_tolerance"] = p.plateau_drift_tolerance;
     j["initial_slope_MPa_per_s"] = ev.initial_slope / 1e6;
-    j["cracks_tensile"] = double(hf.sim().cracks.count(failure_mode::tension));
-    j["cracks_shear"] = double(hf.sim().cracks.count(failure_mode::shear));
+    // cracks by reported mode (crack_log.hpp crack_mode, MODEL.md §3.5): tensile, shear under
+    // compression, shear on the tensile side of the envelope
+    const auto modes = hf.sim().cracks.count_modes();
+    j["cracks_tensile"] = double(modes.tensile);
+    j["cracks_shear"] = double(modes.shear);
+    j["cracks_shear_tensile_side"] = double(modes.shear_tensile_side);
     io::json_value az = io::json_value::object();
     az["overall"] = an::angle_to_reference(geo.axis) * rad2deg;
     az["wing0"] = geo.wing[0].cracks ? io::json_value(an::angle_to_reference(geo.wing[0].azimuth) * rad2deg) : io::json_value();
@@ -398,6 +427,26 @@ int main(int argc, char** argv) {
     j["reached_boundary_time_s"] = hf.reached_time();
     j["hubbert_willis_MPa"] = hw / 1e6;
     j["haimson_fairhurst_MPa"] = hfair / 1e6;
+    {  // the DEM breakdown against both bounds, with T of SPEC and with the specimen's own T
+      const double pb = ev.breakdown_pressure;
+      const auto c = ex::classical_criteria(p.sample.sigma_H, p.sample.sigma_h, T, eta, pb);
+      j["breakdown_over_hubbert_willis"] = c.over_hubbert_willis;
+      j["breakdown_over_haimson_fairhurst"] = c.over_haimson_fairhurst;
+      j["breakdown_between_bounds"] = c.between_bounds;
+      if (twin) {
+        const auto s = ex::classical_criteria(p.sample.sigma_H, p.sample.sigma_h, twin->tensile_strength, eta, pb);
+        j["specimen_tensile_strength_MPa"] = twin->tensile_strength / 1e6;
+        j["specimen_tensile_strength_source"] =
+            specimen_t >= 0 ? std::string("--specimen-tensile-strength")
+                            : std::string("direct-tension twin (same micro-parameters, r_min, seed)");
+        j["hubbert_willis_specimen_MPa"] = s.hubbert_willis / 1e6;
+        j["haimson_fairhurst_specimen_MPa"] = s.haimson_fairhurst / 1e6;
+        j["breakdown_over_hubbert_willis_specimen"] = s.over_hubbert_willis;
+        j["breakdown_over_haimson_fairhurst_specimen"] = s.over_haimson_fairhurst;
+        j["breakdown_between_bounds_specimen"] = s.between_bounds;
+        if (specimen_t < 0) j["wall_time_specimen_tension_s"] = twin->wall_time;
+      }
+    }
     j["tensile_strength_MPa"] = T / 1e6;
     j["tensile_strength_source"] = t_source;
     j["haimson_fairhurst_eta"] = eta;
@@ -425,6 +474,8 @@ int main(int argc, char** argv) {
     j["wellbore_volume_m3"] = hf.flow().network().volume(hf.flow().wellbore());
     j["schedule"] = std::string("quasi-static: density scaling, >= mech_steps damped steps per implicit flow step until force ratio < ufr");
     j["mech_steps"] = double(p.mech_steps);
+    j["model"] = shared.model;
+    j["pressure_force_form"] = std::string(flow::pressure_force_form_name(p.pressure_force));
     j["force_relaxation"] = p.force_relaxation;
     j["cavitation_void"] = p.cavitation_void;
     j["volume_change_cap"] = p.volume_change_cap;
@@ -466,11 +517,11 @@ int main(int argc, char** argv) {
     write_frame(f_end, hf, fs::path(out) / "frames" / "end", sample + " at the end", pm, tm, quiet);
 
     std::printf("%s (%s, %zu discs): initiation %.3f MPa (first wellbore break %.3f MPa), breakdown %.3f MPa at %.4g s, "
-                "stabilised %.3f MPa, azimuth %.1f deg, cracks %zu T / %zu S, H-W %.2f MPa, H-F %.2f MPa, %.1f s\n",
+                "stabilised %.3f MPa, azimuth %.1f deg, cracks %zu T / %zu S / %zu S-t, H-W %.2f MPa, H-F %.2f MPa, %.1f s\n",
                 sample.c_str(), shared.resolution.c_str(), hf.sim().particles.size(), ev.initiation_pressure / 1e6,
                 p_first / 1e6, ev.breakdown_pressure / 1e6, ev.breakdown_time,
                 ev.stabilised ? ev.stabilised_pressure / 1e6 : std::nan(""), an::angle_to_reference(geo.axis) * rad2deg,
-                hf.sim().cracks.count(failure_mode::tension), hf.sim().cracks.count(failure_mode::shear), hw / 1e6,
+                modes.tensile, modes.shear, modes.shear_tensile_side, hw / 1e6,
                 hfair / 1e6, wall);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hydraulic_fracture: %s\n", e.what());

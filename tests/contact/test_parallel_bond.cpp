@@ -247,3 +247,68 @@ TEST_CASE("parallel bond 3D: a sphere pair in tension breaks at pb_ten x pi R_ba
   CHECK(std::abs(-e.fn - ten * area) <= 0.01 * ten * area);
   CHECK(sim.bond_count() == 0);
 }
+
+TEST_CASE("crack modes (MODEL.md §3.5, §9): tension, shear under compression and shear with a small tension are counted apart") {
+  // Three two-disc rigs broken by constructed loads, their crack events gathered in one log.
+  const double ten = 5e6, coh = 20e6, fa = 30;  // coh / tan(fa) = 34.6 MPa > ten: tension fires first when pulled
+  crack_log<dim2, double> log;
+  // (1) pure tension: the tensile criterion fires at -sigma = pb_ten
+  {
+    sim2 sim;
+    two_bonded(sim, ten, coh, fa);
+    prescribe(sim, 0, vec2(-0.025, 0));
+    prescribe(sim, 1, vec2(0.025, 0));
+    run_to_failure(sim, 5000);
+    const auto& e = sim.cracks.events[0];
+    CHECK(mode_of(e) == crack_mode::tensile);
+    CHECK(std::abs(-e.sigma - ten) <= 0.01 * ten);
+    log.events.push_back(e);
+  }
+  // Shear at a held normal stress: B moves along the current tangent every step (centre
+  // distance unchanged), 5e-8 m per step, until the bond breaks.
+  auto shear_at = [&](double closing_steps, double v_normal) {
+    sim2 sim;
+    two_bonded(sim, ten, coh, fa, 0.0, 0.0);
+    prescribe(sim, 1, vec2(v_normal, 0));
+    sim.run(std::uint64_t(closing_steps));
+    prescribe(sim, 1, vec2::Zero());
+    sim.run(1);
+    const double sig = sim.contacts.state[0].bond.fn / A;
+    REQUIRE(sim.cracks.size() == 0);
+    for (std::uint64_t k = 0; k < 5000 && sim.cracks.size() == 0; ++k) {
+      const vec2 n = (sim.particles.position[1] - sim.particles.position[0]).normalized();
+      prescribe(sim, 1, vec2(-n.y() * 0.5, n.x() * 0.5));
+      sim.step();
+    }
+    REQUIRE(sim.cracks.size() == 1);
+    return std::make_pair(sim.cracks.events[0], sig);
+  };
+  // (2) shear under compression: 400 steps of 5e-8 m closing = +10 MPa
+  {
+    const auto [e, sig] = shear_at(400, -0.5);
+    CHECK(sig == doctest::Approx(10e6).epsilon(1e-9));
+    CHECK(mode_of(e) == crack_mode::shear);
+    CHECK(std::abs(e.tau - (coh + sig * tan_deg(fa))) <= 0.01 * (coh + sig * tan_deg(fa)));
+    log.events.push_back(e);
+  }
+  // (3) shear with a small tension: 80 steps of 5e-8 m opening = -2 MPa (below pb_ten = 5 MPa,
+  //     so the tensile criterion does not fire); tau_c = coh - 2 MPa tan(fa) = 18.8 MPa
+  {
+    const auto [e, sig] = shear_at(80, 0.5);
+    CHECK(sig == doctest::Approx(-2e6).epsilon(1e-9));
+    CHECK(mode_of(e) == crack_mode::shear_tensile_side);
+    CHECK(e.tensile_side);
+    const double tau_c = coh + sig * tan_deg(fa);
+    CHECK(std::abs(e.tau - tau_c) <= 0.01 * tau_c);
+    log.events.push_back(e);
+  }
+  const auto c = log.count_modes();
+  CHECK(c.tensile == 1);
+  CHECK(c.shear == 1);
+  CHECK(c.shear_tensile_side == 1);
+  CHECK(c.total() == log.size());
+  // the criterion alone (failure_mode) counts both shear breaks as shear
+  CHECK(log.count(failure_mode::shear) == 2);
+  CHECK(log.count_modes(1).tensile == 0);  // from the second event on
+  CHECK(log.count_modes(1).total() == 2);
+}

@@ -55,6 +55,9 @@ struct outcome {
   ex::hf_stop stop = ex::hf_stop::running;
   bool plateau = false;              // the stop rule's plateau test on the whole record
   double t_end = 0, t_r = -1, post = 0, max_post = 0;
+  bool mode_counts_add_up = false;   // every record: tensile + shear + shear_tensile_side = cracks
+  std::size_t tensile = 0, shear = 0, shear_tensile_side = 0;  // the last record's
+  hfdem::crack_mode_counts log_modes{};  // the crack log's
 };
 
 outcome run(const ex::hf_params& p) {
@@ -80,6 +83,13 @@ outcome run(const ex::hf_params& p) {
     o.tip[k] = g.wing[k].tip_distance;
   }
   o.cracks = hf.sim().cracks.size();
+  o.mode_counts_add_up = true;
+  for (const auto& r : hf.records())
+    o.mode_counts_add_up = o.mode_counts_add_up && r.tensile + r.shear + r.shear_tensile_side == r.cracks;
+  o.tensile = hf.records().back().tensile;
+  o.shear = hf.records().back().shear;
+  o.shear_tensile_side = hf.records().back().shear_tensile_side;
+  o.log_modes = hf.sim().cracks.count_modes();
   // the wellbore's balance over the whole run: after breakdown the hole expands faster than it
   // fills and the P >= 0 floor clips its pressure; the volume it adds is the wellbore's void
   const auto& last = hf.records().back();
@@ -243,6 +253,20 @@ TEST_CASE("hydraulic_fracture: breakdown of the small notched case equals its re
   const auto& o = cached(1, ex::notch_direction::along_sigma_H);
   MESSAGE("breakdown " << o.ev.breakdown_pressure << " Pa at " << o.ev.breakdown_time << " s");
   CHECK(o.ev.breakdown_pressure == doctest::Approx(recorded).epsilon(0.05));
+}
+
+// Issue 19 item 7: the record counts the three reported modes apart (crack_log.hpp crack_mode),
+// and they add up to the crack count at every flow step.
+TEST_CASE("hydraulic_fracture: the record's tensile, shear and tensile-side shear counts add up and match the crack log") {
+  const auto& o = cached(1, ex::notch_direction::along_sigma_H);
+  MESSAGE("cracks " << o.cracks << ": tensile " << o.tensile << ", shear " << o.shear << ", shear on the tensile side "
+                    << o.shear_tensile_side);
+  REQUIRE(o.cracks > 0);
+  CHECK(o.mode_counts_add_up);
+  CHECK(o.tensile == o.log_modes.tensile);
+  CHECK(o.shear == o.log_modes.shear);
+  CHECK(o.shear_tensile_side == o.log_modes.shear_tensile_side);
+  CHECK(o.log_modes.total() == o.cracks);
 }
 
 TEST_CASE("hydraulic_fracture: bad scenarios throw invalid_parameter naming the parameter") {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// \file The crack log: one record per bond (or bonded smooth joint) breakage, with time,
-/// place, mode, the bond's forces at failure and the two particles (MODEL.md §9).
+/// place, mode, the bond's forces at failure and the two particles (MODEL.md §9), and the three
+/// crack modes reported (MODEL.md §3.5, §9): tensile, shear under compression, shear on the
+/// tensile side of the envelope.
 #pragma once
 #include <hfdem/core/contact_kinematics.hpp>
 
@@ -28,6 +30,30 @@ struct crack_event {
   bool tensile_side = false;   ///< shear break with sigma < 0 ("shear on the tensile side", MODEL.md §3.5)
 };
 
+/// The mode a crack is reported with (MODEL.md §9 "Mode", §3.5 note): the criterion that fired,
+/// and for a shear break whether the bond was in tension (sigma < 0) when it broke. With the
+/// PFC 5 envelope a bond pulled past c / tan(phi) (below its tensile strength) breaks "in shear"
+/// at little or no shear stress: a tension-driven break that the criterion alone would call
+/// shear. The numbers are the `mode` column of cracks.csv and the VTK crack layer.
+enum class crack_mode : std::uint8_t {
+  tensile = 0,             ///< the tensile criterion fired
+  shear = 1,               ///< the shear criterion fired with the bond in compression (sigma >= 0)
+  shear_tensile_side = 2   ///< the shear criterion fired with the bond in tension (sigma < 0)
+};
+
+/// The reported mode of one crack (crack_mode).
+template <Dimension D, Scalar S>
+crack_mode mode_of(const crack_event<D, S>& e) {
+  if (e.mode == failure_mode::tension) return crack_mode::tensile;
+  return e.tensile_side ? crack_mode::shear_tensile_side : crack_mode::shear;
+}
+
+/// Cracks per reported mode (crack_mode); tensile + shear + shear_tensile_side = all.
+struct crack_mode_counts {
+  std::size_t tensile = 0, shear = 0, shear_tensile_side = 0;
+  std::size_t total() const { return tensile + shear + shear_tensile_side; }
+};
+
 template <Dimension D, Scalar S = double>
 struct crack_log {
   std::vector<crack_event<D, S>> events;
@@ -36,6 +62,18 @@ struct crack_log {
     std::size_t n = 0;
     for (const auto& e : events) n += (e.mode == m);
     return n;
+  }
+  /// Cracks per reported mode (crack_mode), of the events [from, size()).
+  crack_mode_counts count_modes(std::size_t from = 0) const {
+    crack_mode_counts c;
+    for (std::size_t k = from; k < events.size(); ++k) {
+      switch (mode_of(events[k])) {
+        case crack_mode::tensile: ++c.tensile; break;
+        case crack_mode::shear: ++c.shear; break;
+        case crack_mode::shear_tensile_side: ++c.shear_tensile_side; break;
+      }
+    }
+    return c;
   }
   void clear() { events.clear(); }
 };

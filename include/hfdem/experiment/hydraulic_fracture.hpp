@@ -151,7 +151,11 @@ struct hf_params {
   std::optional<specimen::material> micro{};
   double r_min = 0;                   ///< smallest radius [m]; 0 = coarse (hf_r_min), > 0 otherwise
   std::uint64_t seed = 1;             ///< packing seed
-  /// Notch length beyond the wellbore wall in mean disc diameters [-], > 0 (issue: 1-2 diameters).
+  /// Notch length beyond the wellbore wall [m], >= 0; 0 = the sample's (hf_sample::notch_length),
+  /// and where that is 0 too, notch_diameters mean disc diameters (resolved_notch_length()).
+  double notch_length = 0;
+  /// Notch length in mean disc diameters [-], > 0, used only when neither notch_length nor the
+  /// sample's notch_length is set (it then moves with the resolution).
   double notch_diameters = 1.5;
   std::optional<double> notch_angle_deg{};  ///< override the sample's notch direction [deg]
   /// Further notch lines (two wings each, the same length) through the wellbore [deg], e.g. {90}
@@ -185,6 +189,11 @@ struct hf_params {
   /// P_r + K_f (V_ref - V) / V_ref (V_ref: its volume at the last flow step); false = the drained
   /// split (pressure forces frozen between flow steps, before issue 6's coupling fix).
   bool undrained_split = true;
+  /// Form of the pressure forces on the discs (flow/pressure_forces.hpp, MODEL.md §8.6), used by
+  /// both the relaxed and the undrained force paths: edge ("exact", the resultant of the uniform
+  /// pressure on each domain polygon) or thesis (P r theta t along the bisector, the study's own
+  /// eq. 4-6; on the wellbore wall, theta about 150-170 deg, 1.3-1.4 x the exact push).
+  flow::pressure_force_form pressure_force = flow::pressure_force_form::edge;
   std::uint64_t undrained_interval = 1;  ///< mechanical steps between undrained force updates [-], >= 1
   std::uint64_t settle_cycles = 3000; ///< equilibrium cycles after carving the wellbore [-]
   // fluid step
@@ -213,6 +222,12 @@ struct hf_params {
   std::uint64_t max_flow_steps = 20000;  ///< [-], >= 1
 
   double resolved_r_min() const { return r_min > 0 ? r_min : hf_r_min(hf_resolution::coarse, sample.side); }
+  /// The notch length [m]: notch_length, else the sample's, else notch_diameters x 2 `mean_radius`.
+  double resolved_notch_length(double mean_radius) const {
+    if (notch_length > 0) return notch_length;
+    if (sample.notch_length > 0) return sample.notch_length;
+    return notch_diameters * 2 * mean_radius;
+  }
 
   void validate() const {
     if (micro && micro->name != sample.material)
@@ -228,6 +243,8 @@ struct hf_params {
     require_non_negative("sigma_h", sample.sigma_h);
     require_non_negative("r_min", r_min);
     require_positive("notch_diameters", notch_diameters);
+    require_non_negative("notch_length", notch_length);
+    require_non_negative("sample.notch_length", sample.notch_length);
     if (notch_angle_deg) require_finite("notch_angle_deg", *notch_angle_deg);
     for (double a : extra_notch_angles_deg) require_finite("extra_notch_angles_deg", a);
     if (!extra_notch_angles_deg.empty() && sample.notch == notch_direction::none && !notch_angle_deg)
@@ -244,6 +261,8 @@ struct hf_params {
     require_positive("ufr_tolerance", ufr_tolerance);
     require_open("force_relaxation", force_relaxation, 0.0, 1.0 + 1e-12);
     require_at_least("undrained_interval", double(undrained_interval), 1.0);
+    if (pressure_force != flow::pressure_force_form::edge && pressure_force != flow::pressure_force_form::thesis)
+      throw_invalid("pressure_force", double(static_cast<int>(pressure_force)), "{0 = edge (exact), 1 = thesis}");
     require_positive("pressure_step", pressure_step);
     require_positive("max_volume_change", max_volume_change);
     require_non_negative("volume_change_cap", volume_change_cap);
@@ -260,9 +279,13 @@ struct hf_params {
     // the notch must end inside the specimen
     const double r = resolved_r_min();
     const double rbar = 0.5 * (1 + 1.66) * r;
-    const double reach = 0.5 * sample.wellbore_diameter + notch_diameters * 2 * rbar;
-    if (!(reach < 0.5 * sample.side - 2 * 1.66 * r))
+    const double reach = 0.5 * sample.wellbore_diameter + resolved_notch_length(rbar);
+    if (!(reach < 0.5 * sample.side - 2 * 1.66 * r)) {
+      if (notch_length > 0) throw_invalid("notch_length", notch_length, "a notch that ends inside the specimen");
+      if (sample.notch_length > 0)
+        throw_invalid("sample.notch_length", sample.notch_length, "a notch that ends inside the specimen");
       throw_invalid("notch_diameters", notch_diameters, "a notch that ends inside the specimen");
+    }
     specimen::genesis_params g{.width = sample.side, .height = sample.side, .r_min = r};
     g.validate();
   }
@@ -291,7 +314,9 @@ struct hf_record {
   double time = 0;             ///< flow time at the end of the step [s]
   double pressure = 0;         ///< wellbore pressure [Pa]
   double dt = 0;               ///< flow step [s]
-  std::size_t cracks = 0, tensile = 0, shear = 0;  ///< cumulative counts
+  /// Cumulative counts, by reported mode (crack_log.hpp crack_mode, MODEL.md §3.5): tensile,
+  /// shear under compression, shear on the tensile side; cracks = their sum.
+  std::size_t cracks = 0, tensile = 0, shear = 0, shear_tensile_side = 0;
   std::size_t wellbore_cracks = 0;  ///< cracks with a parent disc on the wellbore polygon
   std::uint64_t mech_steps = 0;     ///< mechanical steps of this cycle
   double ufr = 0;                   ///< network force ratio after them
@@ -348,7 +373,7 @@ class hydraulic_fracture {
     for (std::size_t i = 0; i < sim_.particles.size(); ++i) r_max_ = std::max(r_max_, double(sim_.particles.radius[i]));
     if (p_.sample.notch != notch_direction::none || p_.notch_angle_deg) {
       notch_angle_ = p_.notch_angle_deg ? *p_.notch_angle_deg : (p_.sample.notch == notch_direction::along_sigma_H ? 0.0 : 90.0);
-      notch_length_ = p_.notch_diameters * 2 * rbar;
+      notch_length_ = p_.resolved_notch_length(rbar);  // in mm, or in measured mean diameters
       const auto jp = specimen::notch_joint_params(mat);
       const auto install = [&](double angle) {
         return specimen::install_notch(sim_, {.x = centre_.x, .y = centre_.y, .wellbore_radius = r_w_,
@@ -553,7 +578,8 @@ class hydraulic_fracture {
   // ---- checkpoint / restart (file comment) ------------------------------------------------
 
   /// Version of the "hf.*" sections; bump it when their layout or meaning changes.
-  static constexpr std::uint32_t checkpoint_version = 3;  // 2: hf_record::wellbore_void, "hf.void"; 3: "hf.vref"
+  /// 2: hf_record::wellbore_void, "hf.void"; 3: "hf.vref"; 4: hf_record::shear_tensile_side
+  static constexpr std::uint32_t checkpoint_version = 4;
 
   /// \brief Writes the whole run (sim, flow, "hf.*") and the caller's sections
   /// (`extra(io::archive_writer&)`, names not starting with "sim.", "flow." or "hf.") to `path`
@@ -625,6 +651,7 @@ class hydraulic_fracture {
     num("r_min", p_.resolved_r_min());
     num("seed", double(p_.seed));
     num("notch_diameters", p_.notch_diameters);
+    if (p_.notch_length > 0 || p_.sample.notch_length > 0) num("notch_length", p_.resolved_notch_length(0));
     num("notch_angle_deg", p_.notch_angle_deg ? *p_.notch_angle_deg : std::numeric_limits<double>::quiet_NaN());
     for (double a : p_.extra_notch_angles_deg) num("extra_notch_angle_deg", a);
     num("injection_rate", p_.injection_rate);
@@ -646,6 +673,8 @@ class hydraulic_fracture {
     num("force_relaxation", p_.force_relaxation);
     num("undrained_split", p_.undrained_split);
     num("undrained_interval", double(p_.undrained_interval));
+    if (p_.pressure_force != flow::pressure_force_form::edge)  // the edge form's text as before
+      t += "pressure_force_form=" + std::string(flow::pressure_force_form_name(p_.pressure_force)) + " ";
     num("settle_cycles", double(p_.settle_cycles));
     num("pressure_step", p_.pressure_step);
     num("max_volume_change", p_.max_volume_change);
@@ -908,7 +937,7 @@ class hydraulic_fracture {
         ++wet_;
       }
   }
-  // P_r += omega (P - P_r), then the MODEL.md §8.6 edge-form forces of P_r replace the last ones.
+  // P_r += omega (P - P_r), then the MODEL.md §8.6 forces of P_r replace the last ones.
   void write_relaxed_forces() {
     const auto& st = flow_->state();
     for (std::size_t d = 0; d < relaxed_.size(); ++d) {
@@ -917,12 +946,13 @@ class hydraulic_fracture {
     }
     write_forces(relaxed_);
   }
-  // The MODEL.md §8.6 edge-form forces of the domain pressures `pd` replace the last ones.
+  // The MODEL.md §8.6 forces (form hf_params::pressure_force) of the domain pressures `pd`
+  // replace the last ones; the relaxed and the undrained paths both come here.
   void write_forces(const std::vector<double>& pd) {
     std::fill(scratch_.begin(), scratch_.end(), vec<dim2, double>::Zero());
     flow::add_pressure_forces<double>(flow_->network(), std::span<const vec<dim2, double>>(sim_.particles.position),
                                       std::span<const double>(sim_.particles.radius), std::span<const double>(pd),
-                                      std::span<vec<dim2, double>>(scratch_));
+                                      std::span<vec<dim2, double>>(scratch_), p_.pressure_force);
     auto& af = sim_.particles.applied_force;
     for (std::size_t i = 0; i < scratch_.size(); ++i) af[i] += scratch_[i] - force_[i];
     std::swap(force_, scratch_);
@@ -965,8 +995,10 @@ class hydraulic_fracture {
   }
   void count_cracks(hf_record& rec) const {
     rec.cracks = sim_.cracks.events.size();
-    rec.tensile = sim_.cracks.count(failure_mode::tension);
-    rec.shear = sim_.cracks.count(failure_mode::shear);
+    const auto m = sim_.cracks.count_modes();
+    rec.tensile = m.tensile;
+    rec.shear = m.shear;
+    rec.shear_tensile_side = m.shear_tensile_side;
     std::size_t w = 0;
     for (const auto& e : sim_.cracks.events) w += on_wellbore(e.particle_a, e.particle_b);
     rec.wellbore_cracks = w;

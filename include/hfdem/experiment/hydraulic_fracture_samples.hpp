@@ -33,23 +33,29 @@ struct hf_sample {
   notch_direction notch = notch_direction::none;
   double permeability_md = 0.02;  ///< matrix permeability [md]
   double porosity = 0.15;         ///< [-] (reported; the packing's own pore volume is the storage)
+  /// Notch length beyond the wellbore wall [m], the same at every resolution (issue 19 item 3;
+  /// SPEC.md §4 gives none, docs/validation.md); 0 = hf_params::notch_diameters mean diameters.
+  double notch_length = 0;
 };
 
 namespace detail {
 inline constexpr double mpa = 1e6;
 }
 
-/// SPEC.md §4 table (sandstone 1.x = SPEC §2 sandstone 1, 2.x = sandstone 2).
+/// SPEC.md §4 table (sandstone 1.x = SPEC §2 sandstone 1, 2.x = sandstone 2). Notch lengths
+/// (SPEC gives none): 3.0 mm on the 10 cm samples and 1.5 mm on the 5 cm sandstone2.7, the
+/// 1.5 mean disc diameters of the coarse packings (R_min = 0.75 % of the side), fixed in mm so
+/// the geometry does not change with the resolution.
 inline constexpr std::array<hf_sample, 5> hf_samples = {{
     {"sandstone1.1", "sandstone1", 0.10, 0.6e-2, 0.04, 13.79 * detail::mpa, 6.89 * detail::mpa,
-     notch_direction::along_sigma_H, 3.0, 0.20},
+     notch_direction::along_sigma_H, 3.0, 0.20, 3.0e-3},
     {"sandstone1.2", "sandstone1", 0.10, 0.6e-2, 0.04, 6.89 * detail::mpa, 3.45 * detail::mpa,
-     notch_direction::along_sigma_h, 3.0, 0.20},
+     notch_direction::along_sigma_h, 3.0, 0.20, 3.0e-3},
     {"sandstone2.5", "sandstone2", 0.05, 0.65e-2, 0.02, 0.0, 0.0, notch_direction::none, 0.40, 0.12},
     {"sandstone2.7", "sandstone2", 0.05, 0.65e-2, 0.02, 6.89 * detail::mpa, 3.45 * detail::mpa,
-     notch_direction::along_sigma_H, 0.40, 0.12},
+     notch_direction::along_sigma_H, 0.40, 0.12, 1.5e-3},
     {"mortar", "mortar", 0.10, 0.7e-2, 0.04, 13.79 * detail::mpa, 6.89 * detail::mpa,
-     notch_direction::along_sigma_H, 0.02, 0.15},
+     notch_direction::along_sigma_H, 0.02, 0.15, 3.0e-3},
 }};
 
 inline std::string hf_sample_names() {

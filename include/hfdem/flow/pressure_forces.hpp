@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hfdem::flow {
@@ -26,6 +27,20 @@ enum class pressure_force_form : std::uint8_t {
   edge,    ///< P L_k t m_k / 2 to each end disc of every domain side (MODEL.md §8.6, recommended)
   thesis   ///< P r theta t along the angle bisector (thesis eq. 4-6/4-7)
 };
+
+/// The name a setting or a summary uses for a form: "exact" for the edge form (the resultant of
+/// a uniform pressure on the domain's polygon: for touching equal discs the chord 2 P r
+/// sin(theta/2) t, MODEL.md §8.6), "thesis" for the arc form P r theta t.
+inline std::string_view pressure_force_form_name(pressure_force_form f) {
+  return f == pressure_force_form::thesis ? "thesis" : "exact";
+}
+/// The form called `name` ("exact", its synonym "edge", or "thesis"); invalid_parameter otherwise.
+inline pressure_force_form pressure_force_form_by_name(std::string_view name) {
+  if (name == "exact" || name == "edge") return pressure_force_form::edge;
+  if (name == "thesis") return pressure_force_form::thesis;
+  throw invalid_parameter("hfdem: parameter 'pressure_force_form' = '" + std::string(name) +
+                          "' is not a pressure-force form; valid names: exact (edge), thesis");
+}
 
 /// \brief Adds the pressure force of every domain to `forces` (one entry per disc) [N].
 /// \param pressure P_d [Pa] per domain.

@@ -142,7 +142,8 @@ vtk_polydata contacts_polydata(const Sim& sim) {
 }
 
 /// Cracks: a short segment across each broken bond (centred on the bond, perpendicular to its
-/// normal, the bond's width long); cell arrays time_s, mode (0 tensile, 1 shear), on_joint.
+/// normal, the bond's width long); cell arrays time_s, mode (crack_mode: 0 tensile, 1 shear under
+/// compression, 2 shear on the tensile side), on_joint.
 template <class Sim>
 vtk_polydata cracks_polydata(const Sim& sim) {
   std::vector<double> pts, t;
@@ -157,7 +158,7 @@ vtk_polydata cracks_polydata(const Sim& sim) {
     conn.push_back(std::int64_t(conn.size()));
     offsets.push_back(std::int64_t(conn.size()));
     t.push_back(double(e.time));
-    mode.push_back(e.mode == failure_mode::shear ? 1 : 0);
+    mode.push_back(std::int32_t(mode_of(e)));
     joint.push_back(e.on_joint ? 1 : 0);
   }
   vtk_polydata vp;
@@ -246,7 +247,8 @@ class vtk_series {
 };
 
 /// CSVs for the plotting tools: particles.csv (x_m,y_m,radius_m), cracks.csv
-/// (time_s,x_m,y_m,mode,x1_m,y1_m,x2_m,y2_m), joints.csv (x1_m,y1_m,x2_m,y2_m per joint contact,
+/// (time_s,x_m,y_m,mode,x1_m,y1_m,x2_m,y2_m; mode = crack_mode 0 tensile, 1 shear under
+/// compression, 2 shear on the tensile side), joints.csv (x1_m,y1_m,x2_m,y2_m per joint contact,
 /// drawn across the contact like a crack).
 template <class Sim>
 void write_picture_csvs(const Sim& sim, const std::filesystem::path& dir) {
@@ -261,7 +263,7 @@ void write_picture_csvs(const Sim& sim, const std::filesystem::path& dir) {
     for (const auto& e : sim.cracks.events) {
       const double nx = double(e.normal[0]), ny = double(e.normal[1]), h = 0.5 * double(e.size);
       const double x = double(e.position[0]), y = double(e.position[1]);
-      w.row(double(e.time), x, y, e.mode == failure_mode::shear ? 1.0 : 0.0, x - ny * h, y + nx * h,
+      w.row(double(e.time), x, y, double(mode_of(e)), x - ny * h, y + nx * h,
             x + ny * h, y - nx * h);
     }
   }
