@@ -2,10 +2,12 @@
 // Issue 19 on the hydraulic-fracturing experiment: the pressure-force form as a setting (exact
 // = the edge form, thesis = P r theta; flow/pressure_forces.hpp, MODEL.md §8.6), the ratio of
 // the two forms' wall forces against the geometric ratio theta / (2 sin(theta/2)), the notch
-// length in millimetres, the crack-mode counts of the record, and the classical criteria with a
-// given tensile strength against MODEL.md §10.2 values.
+// length in millimetres, the classical criteria with a given tensile strength against MODEL.md
+// §10.2 values, the Kirsch ring averages around the pressurised wellbore (MODEL.md §10.1) with
+// both forms, and the breakdown ratio of the two forms on an unstressed, un-notched specimen.
 #include <doctest/doctest.h>
 
+#include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/experiment/hf_tension_twin.hpp>
 #include <hfdem/experiment/hydraulic_fracture.hpp>
 #include <hfdem/flow/pressure_forces.hpp>
@@ -280,4 +282,42 @@ TEST_CASE("Kirsch (MODEL.md §10.1): ring averages of the stress change around t
   }
   CHECK(m[0].d_rr[1] / (g * P[1]) == doctest::Approx(0.769).epsilon(0.05));   // recorded, exact form
   CHECK(-m[0].d_tt[1] / (g * P[1]) == doctest::Approx(0.806).epsilon(0.05));
+}
+
+// Issue 19 item 1: on an unstressed, un-notched specimen the breakdown is reached when the wall
+// push reaches the same level, so exact / thesis breakdown = thesis / exact wall force. Measured
+// (3 cm mortar, 6 mm hole, R_min 0.6 mm, seed 1, aperture calibrated in place): breakdown 20.08
+// MPa exact, 15.55 MPa thesis, ratio 1.292 against the wall-force ratio 1.299 (-0.6 %).
+TEST_CASE("unstressed, un-notched specimen: breakdown exact / thesis = wall-force ratio thesis / exact") {
+  auto p = unstressed_case();
+  p.aperture.reset();  // calibrated in place to the sample's permeability, as in the R3 runs
+  double pb[2] = {0, 0}, ratio = 0;
+  for (int f = 0; f < 2; ++f) {
+    p.pressure_force = f == 0 ? fl::pressure_force_form::edge : fl::pressure_force_form::thesis;
+    ex::hydraulic_fracture hf(p);
+    hf.build();
+    if (f == 0) {
+      const auto& net = hf.flow().network();
+      const auto& s = hf.sim();
+      const auto x = std::span<const v2>(s.particles.position);
+      const auto r = std::span<const double>(s.particles.radius);
+      std::vector<double> pd(net.num_domains(), 0.0);
+      pd[net.wellbore()] = 1e6;
+      const auto fe = fl::pressure_forces<double>(net, x, r, pd, fl::pressure_force_form::edge);
+      const auto ft = fl::pressure_forces<double>(net, x, r, pd, fl::pressure_force_form::thesis);
+      const v2 c(hf.centre().x, hf.centre().y);
+      double se = 0, st = 0;
+      for (std::size_t v : net.domain_cycle(net.wellbore())) {
+        se += fe[v].dot((x[v] - c).normalized());
+        st += ft[v].dot((x[v] - c).normalized());
+      }
+      ratio = st / se;
+    }
+    hf.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
+    const auto [t, P] = hf.pressure_series();
+    pb[f] = hfdem::analysis::find_pressure_events(t, P, hf.pressure_event_settings()).breakdown_pressure;
+  }
+  MESSAGE("breakdown exact " << pb[0] / 1e6 << " MPa, thesis " << pb[1] / 1e6 << " MPa: ratio " << pb[0] / pb[1]
+                             << "; wall-force ratio " << ratio);
+  CHECK(pb[0] / pb[1] == doctest::Approx(ratio).epsilon(0.03));
 }
