@@ -2,7 +2,8 @@
 # Install the Debian 12 packages hfdem needs, only those missing (run as root).
 set -euo pipefail
 pkgs=(cmake g++ make libeigen3-dev libboost-dev doctest-dev libbenchmark-dev
-      libtomlplusplus-dev libcli11-dev nlohmann-json3-dev python3-matplotlib python3-numpy)
+      libtomlplusplus-dev libcli11-dev nlohmann-json3-dev python3-matplotlib python3-numpy
+      python3-vtk9)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -48,8 +48,9 @@
 // (experiment/calibration.hpp calibration_checkpointing). --restart FILE (same options; the
 // thread count may differ) skips the finished tests, continues the running ones from their
 // last checkpoint and runs the rest: summary.json (but wall_time_s) and every CSV equal those
-// of an uninterrupted run. --stop-after-cycles N ends the process at once (exit status 3, as
+// of an uninterrupted run. --stop-after-cycles N ends the process at once (exit status 5, as
 // if killed) after loading cycle N of a test: the deterministic interruption of tests/restart.
+// Exit status, validation, the lock of DIR and --overwrite: docs/failure.md.
 #include <CLI/CLI.hpp>
 
 #include <hfdem/experiment/calibration.hpp>
@@ -70,6 +71,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "cli_checks.hpp"
+#include "exit_codes.hpp"
+#include "output_folder.hpp"
 
 using namespace hfdem;
 
@@ -111,7 +116,7 @@ int main(int argc, char** argv) {
   double search_size_factor = 0.5, search_rate = 3e-7, cycles_to_peak = 0;
   double biaxial_cycles_to_peak = experiment::calibration_params{}.biaxial_cycles_to_peak;
   double max_rate_factor = experiment::calibration_params{}.loading.max_rate_factor;
-  bool plane_strain = false, quiet = false, fit = false, crack_free = false, no_crack_free = false;
+  bool plane_strain = false, quiet = false, fit = false, crack_free = false, no_crack_free = false, overwrite = false;
   std::size_t max_evaluations = 30;
   unsigned search_seeds = 2;
   double time_budget = 3300;
@@ -119,7 +124,7 @@ int main(int argc, char** argv) {
   std::uint64_t stop_after = 0;
   app.add_option("--material", material, "lean_shale, rich_shale, sandstone1, sandstone2 or mortar");
   app.add_option("--tests", tests, "comma-separated subset of tension,ucs,biaxial,brazilian");
-  app.add_option("--seeds", seeds, "number of packing seeds (1..N)");
+  app.add_option("--seeds", seeds, "number of packing seeds (1..N)")->transform(example_cli::whole(1, 1000));
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--params", params_file, "material.toml with micro-parameters (e.g. a fitted.toml)");
   app.add_option("--target-file", target_file, "targets.toml (checked; used by --fit)");
@@ -144,12 +149,14 @@ int main(int argc, char** argv) {
                  "Brazilian disc with two flats, loading angle 2a in degrees, 0..60 (0: the round disc)");
   double platen_friction = experiment::brazilian_params{}.platen_friction;
   app.add_option("--brazilian-platen-friction", platen_friction, "Brazilian platens' friction coefficient (default 0.5)");
-  app.add_option("--threads", threads, "worker threads (seeds and tests in parallel)");
+  app.add_option("--threads", threads, "worker threads (seeds and tests in parallel)")->transform(example_cli::whole(1, 1024));
   app.add_flag("--plane-strain", plane_strain, "report E and nu under plane strain (default: plane stress)");
   auto* fit_flag = app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (experiment/calibration_fit.hpp)");
-  app.add_option("--max-evaluations", max_evaluations, "--fit: search evaluations before the confirmation (default 30)");
+  app.add_option("--max-evaluations", max_evaluations, "--fit: search evaluations before the confirmation (default 30)")
+      ->transform(example_cli::whole(1, 1000000));
   app.add_option("--time-budget", time_budget, "--fit: wall seconds for the whole fit (default 3300)");
-  app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)");
+  app.add_option("--search-seeds", search_seeds, "--fit: seeds of one search evaluation (default 2)")
+      ->transform(example_cli::whole(1, 1000));
   app.add_option("--search-size-factor", search_size_factor, "--fit: specimen size factor of the search (default 0.5)");
   app.add_option("--search-rate", search_rate, "--fit: strain per cycle of the search, every test (default 3e-7; 0: the suite's rates)");
   double objective_power = 2;
@@ -166,8 +173,10 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint-every", every, "checkpoint a running test every N loading cycles (DIR/checkpoint.hfdem*)");
   app.add_option("--restart", restart, "continue the suite saved in this checkpoint (same options)");
   app.add_option("--stop-after-cycles", stop_after,
-                 "exit at once (status 3, as if killed) after loading cycle N of a test (restart tests)");
-  CLI11_PARSE(app, argc, argv);
+                 "exit at once (status 5, as if killed) after loading cycle N of a test (restart tests)")
+      ->transform(example_cli::whole());
+  app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
+  if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   (void)fit_flag;
   const bool rate_given = app.count("--rate") > 0, biaxial_rate_given = app.count("--biaxial-rate") > 0,
              tests_given = app.count("--tests") > 0, material_given = app.count("--material") > 0;
@@ -228,7 +237,6 @@ int main(int argc, char** argv) {
     p.brazilian_platen_friction = platen_friction;
     if (plane_strain) p.fit.convention = analysis::plane_convention::plane_strain;
     p.fit.end_before_first_crack = crack_free;
-    std::filesystem::create_directories(out + "/curves");
 
     // checkpoints: every option that changes the results must match on restart (not --threads)
     experiment::calibration_checkpointing ck;
@@ -263,9 +271,12 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "calibrate: stopped in %s after loading cycle %llu (--stop-after-cycles); continue with "
                        "--restart %s\n", what.c_str(), (unsigned long long)cycles, ck.path.c_str());
           std::fflush(nullptr);
-          std::_Exit(3);
+          std::_Exit(example_exit::stopped);
         };
     }
+    p.validate();  // before anything is written
+    const example_output::output_folder folder(out, "calibrate", {.overwrite = overwrite, .restart = !restart.empty()});
+    std::filesystem::create_directories(out + "/curves");
 
     experiment::calibration_result res;
     std::optional<experiment::fit_result> fitted;
@@ -485,7 +496,7 @@ int main(int argc, char** argv) {
       fj["objective_power"] = fp.objective_power;
       j["fit"] = fj;
     }
-    io::write_json_atomic(out + "/summary.json", j);
+    io::write_json_atomic(folder.draft_summary(), j);  // summary.json at the end (commit_summary)
 
     // Pictures.
     io::picture_options po{.quiet = quiet};
@@ -518,9 +529,9 @@ int main(int argc, char** argv) {
                   std::string(mat.name).c_str(), fitted->accepted ? "ACCEPTED" : "NOT accepted",
                   fitted->search_evaluations, fitted->confirmations, fitted->stop_reason.c_str(), fitted->wall_time,
                   out.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "calibrate: %s\n", e.what());
-    return 1;
+    folder.commit_summary();
+  } catch (...) {
+    return example_exit::status_of_current_exception("calibrate");
   }
   return 0;
 }

@@ -13,7 +13,8 @@
 // sandstone2.7, 5 cm, 6.89 / 3.45 MPa — the unconfined sandstone2.5 only when asked for: the
 // permeability is measured under the stresses the fracture test will hold) at the coarse
 // resolution. Writes DIR/aperture.toml (read by hydraulic_fracture --aperture) and
-// DIR/summary.json (the search history).
+// DIR/summary.json (the search history). Exit status, validation, the lock of DIR and
+// --overwrite: docs/failure.md.
 #include <CLI/CLI.hpp>
 
 #include <hfdem/experiment/hf_specimen.hpp>
@@ -26,6 +27,10 @@
 #include <filesystem>
 #include <string>
 
+#include "cli_checks.hpp"
+#include "exit_codes.hpp"
+#include "output_folder.hpp"
+
 using namespace hfdem;
 namespace ex = hfdem::experiment;
 
@@ -34,6 +39,7 @@ int main(int argc, char** argv) {
   std::string material = "mortar", sample, out, resolution = "coarse";
   double target_md = 0, side = 0, rmin = 0, sx = -1, sy = -1, tol = 0.01;
   std::uint64_t seed = 1;
+  bool overwrite = false;
   app.add_option("--material", material, "sandstone1, sandstone2, mortar (any SPEC §2 material)");
   app.add_option("--sample", sample, "SPEC R3 sample whose material, side, stresses and permeability are the defaults");
   app.add_option("--target-md", target_md, "target permeability [md] (default: the material's SPEC R3 value)");
@@ -44,13 +50,23 @@ int main(int argc, char** argv) {
   app.add_option("--sigma-x", sx, "confinement of the left/right walls [Pa]");
   app.add_option("--sigma-y", sy, "confinement of the bottom/top walls [Pa]");
   app.add_option("--tolerance", tol, "relative permeability tolerance");
-  app.add_option("--seed", seed, "packing seed");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--seed", seed, "packing seed")->transform(example_cli::whole());
+  app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
+  if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   try {
+    // the flags as written, before the defaults fill in what was not given
+    if (app.count("--target-md")) require_positive("--target-md", target_md);
+    if (app.count("--side")) require_positive("--side", side);
+    if (app.count("--rmin")) require_positive("--rmin", rmin);
+    if (app.count("--sigma-x")) require_non_negative("--sigma-x", sx);
+    if (app.count("--sigma-y")) require_non_negative("--sigma-y", sy);
+    require_open("--tolerance", tol, 0.0, 1.0);
     // the named SPEC R3 sample, else the first confined one of this material, sets the defaults
-    const ex::hf_sample* smp = sample.empty() ? nullptr : &ex::hf_sample_by_name(sample);
+    const ex::hf_sample* smp = sample.empty() ? nullptr : &example_cli::with_flag("--sample", [&]() -> const ex::hf_sample& { return ex::hf_sample_by_name(sample); });
     if (smp) material = std::string(smp->material);
-    const auto& mat = specimen::material_by_name(material);
+    const auto& mat = example_cli::with_flag("--material", [&]() -> const specimen::material& {
+      return specimen::material_by_name(material);
+    });
     for (const auto& s : ex::hf_samples)
       if (!smp && s.material == mat.name && s.sigma_H > 0) smp = &s;
     if (side <= 0) side = smp ? smp->side : 0.05;
@@ -61,11 +77,11 @@ int main(int argc, char** argv) {
     if (sx < 0) sx = smp ? smp->sigma_H : 1e6;
     if (sy < 0) sy = smp ? smp->sigma_h : 1e6;
     if (rmin <= 0) rmin = ex::hf_r_min(ex::hf_resolution_by_name(resolution), side);
-    std::filesystem::create_directories(out);
     const auto t0 = std::chrono::steady_clock::now();
     ex::hf_simulation sim;
     ex::hf_specimen_report srep;
     const auto g = ex::hf_genesis_params(side, rmin, seed);
+    const example_output::output_folder folder(out, "calibrate_permeability", {.overwrite = overwrite});
     const auto v = ex::build_hf_specimen(sim, mat, g, sx, sy, srep, [](const auto&) {});
     const double t_spec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto box = specimen::box_of(sim, v);
@@ -124,15 +140,15 @@ int main(int argc, char** argv) {
     j["mean_aperture_m"] = cal.last.mean_aperture;
     j["wall_time_specimen_s"] = t_spec;
     j["wall_time_s"] = wall;
-    io::write_json_atomic(out + "/summary.json", j);
+    io::write_json_atomic(folder.draft_summary(), j);
+    folder.commit_summary();  // the last file: summary.json
     std::printf("%s: k target %.4g md, measured %.4g md after %zu permeameter runs; w0 = %.4g m, F0 = %.4g N, "
                 "m_w = %.2g (%zu discs, %.1f s)\n",
                 std::string(mat.name).c_str(), target_md, cal.permeability / ex::millidarcy, cal.runs.size(),
                 cal.law.residual_aperture, cal.law.half_closure_force, cal.law.tension_multiplier,
                 sim.particles.size(), wall);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "calibrate_permeability: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    return example_exit::status_of_current_exception("calibrate_permeability");
   }
   return 0;
 }

@@ -31,13 +31,15 @@ struct every {
   bool on() const { return steps > 0 || seconds > 0; }
 };
 
-/// Parses "N" (a whole number of steps, > 0) or "Ts" (simulated seconds, > 0);
+/// Parses "N" (a whole number of steps, 0 < N <= 2^53) or "Ts" (simulated seconds, finite, > 0);
 /// std::invalid_argument with the accepted forms otherwise.
 inline every parse_every(const std::string& v) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
   const bool seconds = end != v.c_str() && std::string(end) == "s";
-  if (!(x > 0) || end == v.c_str() || (!seconds && (*end != '\0' || x != std::floor(x))))
+  // finite, and a step count that a 64-bit counter holds exactly (<= 2^53)
+  if (!(x > 0) || !std::isfinite(x) || end == v.c_str() ||
+      (!seconds && (*end != '\0' || x != std::floor(x) || x > 9007199254740992.0)))
     throw std::invalid_argument("--checkpoint-every needs N (steps, > 0) or Ts (simulated seconds, > 0), not '" + v + "'");
   every e;
   if (seconds) e.seconds = x;

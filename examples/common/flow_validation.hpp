@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file Shared pieces of the two SPEC §3 (R2) flow-validation examples: the command line
-/// (--out DIR, --scheme explicit|implicit, --quiet, --checkpoint-every N[s], --restart FILE),
+/// (--out DIR, --scheme explicit|implicit, --quiet, --checkpoint-every N[s], --restart FILE,
+/// --overwrite; errors exit with status 2, common/exit_codes.hpp),
 /// checkpoint / restart helpers (io/coupled_checkpoint.hpp, checkpointing.hpp), a rigid square
 /// disc packing as a simulation, the step-time schedule for the implicit solver, error norms,
 /// the domain VTK file and the profile pictures (tools/flow_profiles.py).
@@ -41,6 +42,7 @@ struct options {
   std::string out = "flow_out";
   std::string scheme = "implicit";
   bool quiet = false;
+  bool overwrite = false;                ///< --overwrite: clear a non-empty DIR first (common/output_folder.hpp)
   example_checkpoint::every checkpoint;  ///< --checkpoint-every N (flow steps) or Ts (fluid seconds)
   std::string restart;                  ///< --restart FILE: continue from this checkpoint
 };
@@ -62,6 +64,7 @@ inline options parse(int argc, char** argv, const char* name) {
     if (s == "--out") o.out = value();
     else if (s == "--scheme") o.scheme = value();
     else if (s == "--quiet") o.quiet = true;
+    else if (s == "--overwrite") o.overwrite = true;
     else if (s == "--restart") o.restart = value();
     else if (s == "--checkpoint-every") {
       try {
@@ -73,7 +76,8 @@ inline options parse(int argc, char** argv, const char* name) {
     }
     else if (s == "--help" || s == "-h") {
       std::printf("usage: %s [--out DIR] [--scheme explicit|implicit] [--quiet] [--checkpoint-every N|Ts]\n"
-                  "       [--restart FILE]   (checkpoints: DIR/checkpoint.hfdem, previous kept as .prev)\n", name);
+                  "       [--restart FILE] [--overwrite]   (checkpoints: DIR/checkpoint.hfdem, previous kept as .prev;\n"
+                  "       exit status, the lock of DIR and --overwrite: docs/failure.md)\n", name);
       std::exit(0);
     } else {
       std::fprintf(stderr, "%s: unknown option '%s' (try --help)\n", name, s.c_str());
@@ -84,7 +88,6 @@ inline options parse(int argc, char** argv, const char* name) {
     std::fprintf(stderr, "%s: --scheme must be explicit or implicit, not '%s'\n", name, o.scheme.c_str());
     std::exit(2);
   }
-  std::filesystem::create_directories(o.out);
   return o;
 }
 

@@ -5,13 +5,25 @@
 /// time, plateau rule; experiment/hydraulic_fracture.hpp "Stop"), the packing seed and the
 /// resolution. add_hf_options() puts them on a CLI::App, apply_hf_options() writes the parsed
 /// values into hf_params (after the sample geometry is set: R_min follows the side).
+/// validate_hf_params() checks the parameters before the first step and names the flag the user
+/// wrote (docs/failure.md "Validation"): the library's own checks (hf_params::validate) with
+/// the field renamed to its flag, and the ranges and combinations of the flags.
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <hfdem/analysis/breakdown_criteria.hpp>
+#include <hfdem/core/error.hpp>
 #include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem/specimen/materials.hpp>
 
+#include "cli_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace example_hf {
 
@@ -34,7 +46,7 @@ struct hf_options {
 /// Adds --seed, --resolution, --relaxation, --volume-cap, --no-cavitation-void, --drained-split,
 /// --post-reach-fraction, --max-post-reach-fraction, --plateau-fraction, --plateau-drift to `app`.
 inline void add_hf_options(CLI::App& app, hf_options& o) {
-  app.add_option("--seed", o.seed, "packing seed");
+  app.add_option("--seed", o.seed, "packing seed")->transform(example_cli::whole());
   app.add_option("--resolution", o.resolution, "coarse (default) or spec (R_min 0.3 mm)");
   app.add_option("--relaxation", o.relaxation,
                  "omega of the relaxed pressure forces, (0, 1] (default 0.25; the library default is 0.5)");
@@ -60,7 +72,8 @@ inline void add_hf_options(CLI::App& app, hf_options& o) {
 inline void apply_hf_options(const hf_options& o, hfdem::experiment::hf_params& p) {
   namespace ex = hfdem::experiment;
   p.seed = o.seed;
-  p.r_min = ex::hf_r_min(ex::hf_resolution_by_name(o.resolution), p.sample.side);
+  p.r_min = ex::hf_r_min(example_cli::with_flag("--resolution", [&] { return ex::hf_resolution_by_name(o.resolution); }),
+                         p.sample.side);
   p.force_relaxation = o.relaxation;
   p.volume_change_cap = o.volume_cap;
   p.cavitation_void = !o.no_cavitation_void;
@@ -69,6 +82,100 @@ inline void apply_hf_options(const hf_options& o, hfdem::experiment::hf_params& 
   p.max_post_reach_fraction = o.max_post_reach_fraction;
   p.plateau_fraction = o.plateau_fraction;
   p.plateau_drift_tolerance = o.plateau_drift_tolerance;
+}
+
+/// The flag of each hf_params field the examples set from a flag (hf_params::validate names the field).
+inline constexpr std::pair<std::string_view, std::string_view> hf_flag_names[] = {
+    {"r_min", "--rmin"},
+    {"injection_rate", "--rate"},
+    {"fluid_bulk_modulus", "--fluid-bulk-modulus"},
+    {"injection_compliance", "--injection-compliance"},
+    {"mech_steps", "--mech-steps"},
+    {"ufr_tolerance", "--ufr"},
+    {"pressure_step", "--pressure-step"},
+    {"force_relaxation", "--relaxation"},
+    {"volume_change_cap", "--volume-cap"},
+    {"post_reach_fraction", "--post-reach-fraction"},
+    {"max_post_reach_fraction", "--max-post-reach-fraction"},
+    {"plateau_fraction", "--plateau-fraction"},
+    {"plateau_drift_tolerance", "--plateau-drift"},
+};
+
+/// Upper end of --rate [m^3/s]: 1e-5 m^3/s = 600 cc/min, 6000 x SPEC R3's 0.1 cc/min and more than
+/// a laboratory injection pump delivers into a 10 cm sample.
+inline constexpr double hf_max_injection_rate = 1e-5;
+/// Flow steps a pressure step must leave to the expected breakdown: initiation and breakdown
+/// are read from the per-step record (analysis/pressure_events.hpp), which needs a resolved rise.
+inline constexpr double hf_min_steps_to_breakdown = 20;
+/// Mean disc diameters across the wellbore at the coarsest R_min: fewer, and the wellbore wall
+/// is a handful of discs (pi * 2 = 6 at two diameters) rather than a hole (the coarse
+/// resolution of the SPEC samples has 2.9-4.5).
+inline constexpr double hf_wellbore_diameters = 2;
+/// Finest R_min relative to the side: side / 2000 (5e-5 m in the 10 cm samples, ~10^6 discs;
+/// SPEC's resolution is side / 333).
+inline constexpr double hf_min_r_min_fraction = 1.0 / 2000;
+
+/// The tensile strength the classical criteria use when none is given: the material's target,
+/// else UCS / 12 (SPEC §2 gives none for some rocks; as the hydraulic_fracture summary).
+inline double hf_default_tensile_strength(const hfdem::specimen::material& m) {
+  const double t = m.targets.tensile_strength.value;
+  return std::isfinite(t) ? t : m.targets.ucs.value / 12.0;
+}
+
+/// The breakdown pressure to expect: Hubbert–Willis P_b = 3 sigma_h - sigma_H + T (MODEL.md
+/// §10.2, thesis eq. 2-1), at least T.
+inline double hf_expected_breakdown(const hfdem::experiment::hf_params& p, double tensile_strength) {
+  namespace an = hfdem::analysis;
+  const an::breakdown_params bp{.sigma_H = p.sample.sigma_H, .sigma_h = p.sample.sigma_h,
+                                .tensile_strength = tensile_strength};
+  return std::max(an::hubbert_willis(bp), tensile_strength);
+}
+
+/// \brief Checks `p` before anything is built or written, naming the flags: hf_params::validate
+/// with the fields renamed to their flags (hf_flag_names), then the ranges of --rate and
+/// --rmin and the combinations: the pressure step against the expected breakdown (at least
+/// hf_min_steps_to_breakdown steps to it) and R_min against the wellbore (hf_wellbore_diameters)
+/// and the notch (the notch of notch_diameters mean diameters must end inside the specimen, as
+/// hf_params::validate requires).
+/// \param rmin_given whether --rmin set p.r_min (else --resolution did).
+/// \param tensile_strength T of the expected breakdown [Pa] (--tensile-strength); NaN: the material's.
+inline void validate_hf_params(const hfdem::experiment::hf_params& p, bool rmin_given,
+                               double tensile_strength = std::nan("")) {
+  using hfdem::throw_invalid;
+  auto fmt = [](double v) { return hfdem::detail::format_value(v); };
+  hfdem::require_positive("--rate", p.injection_rate);
+  if (p.injection_rate > hf_max_injection_rate) throw_invalid("--rate", p.injection_rate, "(0, " + fmt(hf_max_injection_rate) + "] m^3/s");
+  const double r = p.resolved_r_min();
+  const char* rname = rmin_given ? "--rmin" : "--resolution (R_min)";
+  hfdem::require_positive(rname, r);
+  // hf_params::validate: wellbore radius + notch_diameters * 2 * rbar < side / 2 - 2 R_max,
+  // rbar = (1 + 1.66) / 2 R_min, R_max = 1.66 R_min
+  const double r_notch = 0.5 * (p.sample.side - p.sample.wellbore_diameter) / (2.66 * p.notch_diameters + 3.32);
+  // the wellbore at least hf_wellbore_diameters mean disc diameters (2.66 R_min) across
+  const double r_well = p.sample.wellbore_diameter / (hf_wellbore_diameters * 2.66);
+  const double r_fine = hf_min_r_min_fraction * p.sample.side;
+  if (!(r >= r_fine && r < std::min(r_notch, r_well)))
+    throw_invalid(rname, r, "[" + fmt(r_fine) + ", " + fmt(std::min(r_notch, r_well)) +
+                                ") m: at least side/2000, a wellbore of at least " + fmt(hf_wellbore_diameters) +
+                                " mean disc diameters, and room for the notch of " + fmt(p.notch_diameters) +
+                                " disc diameters between the wellbore and the side");
+  try {
+    p.validate();
+  } catch (const hfdem::invalid_parameter& e) {
+    const std::string m = e.what();
+    for (const auto& [field, flag] : hf_flag_names)
+      if (m.find("parameter '" + std::string(field) + "'") != std::string::npos)
+        throw hfdem::invalid_parameter(example_cli::name_flag(m, flag));
+    throw;
+  }
+  const auto& mat = p.micro ? *p.micro : hfdem::specimen::material_by_name(p.sample.material);
+  const double pb =
+      hf_expected_breakdown(p, std::isnan(tensile_strength) ? hf_default_tensile_strength(mat) : tensile_strength);
+  const double max_step = pb / hf_min_steps_to_breakdown;
+  if (p.pressure_step > max_step)
+    throw_invalid("--pressure-step", p.pressure_step,
+                  "(0, " + fmt(max_step) + "] Pa: at least " + fmt(hf_min_steps_to_breakdown) +
+                      " steps to the expected breakdown, Hubbert-Willis " + fmt(pb / 1e6) + " MPa");
 }
 
 }  // namespace example_hf

@@ -29,7 +29,9 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "flow_validation.hpp"
+#include "output_folder.hpp"
 
 namespace {
 
@@ -274,23 +276,24 @@ int main_for(const options& o) {
   g["P1_second_run_Pa"] = 8e6;
   s["setup"] = g;
   s["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_json_atomic(o.out + "/summary.json", s);
-  profiles_picture(o.out + "/summary.json", o.out + "/profiles.png", "x_D", o.quiet);
+  // summary.json is made from this draft by main() at the very end (common/output_folder.hpp)
+  const std::string summary = example_output::output_folder::draft_summary_in(o.out);
+  io::write_json_atomic(summary, s);
+  profiles_picture(summary, o.out + "/profiles.png", "x_D", o.quiet);
   const bool ok = a.worst_rms < 0.02 && b.worst_rms < 0.02 && std::abs(a.k - b.k) / a.k < 0.01 &&
                   std::max(a.mass_error, b.mass_error) < 1e-9;
   if (!o.quiet) std::fprintf(stderr, "flow_linear: acceptance %s\n", ok ? "met" : "NOT met");
-  return ok ? 0 : 1;
+  return ok ? example_exit::done : example_exit::simulation_failed;  // acceptance not met: 3
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const options o = parse(argc, argv, "flow_linear");
-  try {
-    if (o.scheme == "explicit") return main_for<fl::explicit_solver<double>>(o);
-    return main_for<fl::implicit_solver<double>>(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flow_linear: %s\n", e.what());
-    return 2;
-  }
+  return example_exit::run_main("flow_linear", [&] {
+    const example_output::output_folder folder(o.out, "flow_linear", {.overwrite = o.overwrite, .restart = !o.restart.empty()});
+    const int rc = o.scheme == "explicit" ? main_for<fl::explicit_solver<double>>(o) : main_for<fl::implicit_solver<double>>(o);
+    folder.commit_summary();
+    return rc;
+  });
 }

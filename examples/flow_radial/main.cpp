@@ -33,7 +33,9 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "flow_validation.hpp"
+#include "output_folder.hpp"
 
 namespace {
 
@@ -244,15 +246,17 @@ int run(const options& o, const extra_options& xo) {
   g["P_i_Pa"] = Pi;
   s["setup"] = g;
   s["wall_time_s"] = wall;
-  io::write_json_atomic(o.out + "/summary.json", s);
-  profiles_picture(o.out + "/summary.json", o.out + "/profiles.png", "R_D", o.quiet);
+  // summary.json is made from this draft by main() at the very end (common/output_folder.hpp)
+  const std::string summary = example_output::output_folder::draft_summary_in(o.out);
+  io::write_json_atomic(summary, s);
+  profiles_picture(summary, o.out + "/profiles.png", "R_D", o.quiet);
   const bool ok = worst < 0.03 && mass_error < 1e-9;
   if (!o.quiet)
     std::fprintf(stderr, "flow_radial: %s: %zu domains (%zu held), %zu steps, C_D = %.3g, P_w,ss = %.6g MPa, "
                  "k = %.5g md, worst RMS %.4f, mass balance %.2e, %.2f s: acceptance %s\n",
                  o.scheme.c_str(), net.num_domains(), held, steps, C_D, pw_ss / 1e6, k / darcy_md, worst,
                  mass_error, wall, ok ? "met" : "NOT met");
-  return ok ? 0 : 1;
+  return ok ? example_exit::done : example_exit::simulation_failed;  // acceptance not met: 3
 }
 
 }  // namespace
@@ -261,20 +265,29 @@ int main(int argc, char** argv) {
   // the two experiment options are taken out before the common parser sees the rest
   extra_options xo;
   std::vector<char*> rest = {argv[0]};
+  auto number = [](const std::string& flag, const char* text) {  // the whole text, or exit 2
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0') {
+      std::fprintf(stderr, "flow_radial: %s needs a number, not '%s'\n", flag.c_str(), text);
+      std::exit(example_exit::bad_input);
+    }
+    return v;
+  };
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
-    if (s == "--radius" && a + 1 < argc) xo.R = std::atof(argv[++a]);
+    if (s == "--radius" && a + 1 < argc) xo.R = number(s, argv[++a]);
     else if (s == "--no-plug") xo.plug = false;
-    else if (s == "--cut" && a + 1 < argc) xo.cut = std::atof(argv[++a]);
+    else if (s == "--cut" && a + 1 < argc) xo.cut = number(s, argv[++a]);
     else rest.push_back(argv[a]);
   }
   const options o = parse(int(rest.size()), rest.data(), "flow_radial");
-  try {
-    hfdem::require_positive("radius", xo.R);
-    if (o.scheme == "explicit") return run<fl::explicit_solver<double>>(o, xo);
-    return run<fl::implicit_solver<double>>(o, xo);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flow_radial: %s\n", e.what());
-    return 2;
-  }
+  return example_exit::run_main("flow_radial", [&] {
+    hfdem::require_positive("--radius", xo.R);
+    hfdem::require_finite("--cut", xo.cut);
+    const example_output::output_folder folder(o.out, "flow_radial", {.overwrite = o.overwrite, .restart = !o.restart.empty()});
+    const int rc = o.scheme == "explicit" ? run<fl::explicit_solver<double>>(o, xo) : run<fl::implicit_solver<double>>(o, xo);
+    folder.commit_summary();
+    return rc;
+  });
 }

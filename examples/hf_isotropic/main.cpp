@@ -6,7 +6,8 @@
 //
 //   build/examples/hf_isotropic --out DIR [--stresses 0,6.89e6,13.79e6] [--notches 0,45]
 //       [--resolution coarse|spec] [--seed N] [--relaxation w] [--single-notch] [--quiet]
-//       [the other options of common/hf_options.hpp]
+//       [the other options of common/hf_options.hpp] [--overwrite]
+// Exit status, validation, the lock of DIR and --overwrite: docs/failure.md.
 //
 // Notches: SPEC R3b asks for two pairs (0°/90° and ±45°). A notch set a runs with two notch
 // lines through the wellbore (four wings): a and a + 90° (hf_params::extra_notch_angles_deg),
@@ -22,7 +23,9 @@
 #include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 
+#include "exit_codes.hpp"
 #include "hf_options.hpp"
+#include "output_folder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -83,17 +86,34 @@ int main(int argc, char** argv) {
   std::string out;
   std::vector<double> stresses{0.0, 6.89e6, 13.79e6}, notches{0.0, 45.0};
   example_hf::hf_options shared;  // options shared with hydraulic_fracture (common/hf_options.hpp)
-  bool quiet = false, single = false;
+  bool quiet = false, single = false, overwrite = false;
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--stresses", stresses, "isotropic stresses [Pa]")->delimiter(',');
   app.add_option("--notches", notches, "notch directions [deg] (0: the 0/90 set, 45: the ±45 set)")->delimiter(',');
   example_hf::add_hf_options(app, shared);
   app.add_flag("--single-notch", single, "one notch line per set (two wings) instead of the pair a, a + 90 deg");
   app.add_flag("--quiet,-q", quiet, "no progress output");
-  CLI11_PARSE(app, argc, argv);
+  app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
+  if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   try {
-    fs::create_directories(out);
     const ex::hf_sample mortar = ex::hf_sample_by_name("mortar");
+    auto params_of = [&](std::size_t k, double s) {
+      ex::hf_params p{.sample = mortar};
+      p.sample.name = "mortar_isotropic";
+      p.sample.side = 0.15;               // SPEC.md §4 R3b
+      p.sample.wellbore_diameter = 0.01;  // SPEC.md §4 R3b
+      p.sample.sigma_H = p.sample.sigma_h = s;
+      p.notch_angle_deg = notches[k];
+      if (!single) p.extra_notch_angles_deg = {notches[k] + 90.0};   // the pair (SPEC R3b)
+      example_hf::apply_hf_options(shared, p);   // after the geometry: R_min follows the side
+      return p;
+    };
+    // every run's parameters checked, naming the flags, before the first is built
+    for (double s : stresses) require_non_negative("--stresses", s);
+    for (double a : notches) require_finite("--notches", a);
+    for (std::size_t k = 0; k < notches.size(); ++k)
+      for (double s : stresses) example_hf::validate_hf_params(params_of(k, s), false);
+    const example_output::output_folder folder(out, "hf_isotropic", {.overwrite = overwrite});
     io::json_value runs = io::json_value::array();
     std::vector<double> xs, ys;
     std::vector<std::vector<double>> xn(notches.size()), yn(notches.size());
@@ -101,15 +121,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < notches.size(); ++k)
       for (double s : stresses) {
         const auto t0 = std::chrono::steady_clock::now();
-        ex::hf_params p{.sample = mortar};
-        p.sample.name = "mortar_isotropic";
-        p.sample.side = 0.15;               // SPEC.md §4 R3b
-        p.sample.wellbore_diameter = 0.01;  // SPEC.md §4 R3b
-        p.sample.sigma_H = p.sample.sigma_h = s;
-        p.notch_angle_deg = notches[k];
-        if (!single) p.extra_notch_angles_deg = {notches[k] + 90.0};   // the pair (SPEC R3b)
-        example_hf::apply_hf_options(shared, p);   // after the geometry: R_min follows the side
-        ex::hydraulic_fracture hf(p);
+        ex::hydraulic_fracture hf(params_of(k, s));
         hf.build();
         hf.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
         // breakdown = maximum wellbore pressure (MODEL.md §9) up to the fracture reaching a side,
@@ -160,14 +172,14 @@ int main(int argc, char** argv) {
     }
     j["fit_per_notch"] = per;
     j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
-    io::write_json_atomic(out + "/summary.json", j);
-    io::make_picture({(fs::path(out) / "summary.json").string(), "--out", (fs::path(out) / "breakdown_vs_stress.png").string()},
+    io::write_json_atomic(folder.draft_summary(), j);  // summary.json at the end (commit_summary)
+    io::make_picture({folder.draft_summary(), "--out", (fs::path(out) / "breakdown_vs_stress.png").string()},
                      {.script = std::string(HFDEM_SOURCE_DIR) + "/tools/hf_isotropic_plot.py", .quiet = quiet});
     const auto f = least_squares(xs, ys);
+    folder.commit_summary();
     std::printf("hf_isotropic: P_b = %.3f MPa + %.3f sigma (R^2 = %.3f), %zu runs\n", f.intercept, f.slope, f.r2, xs.size());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "hf_isotropic: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    return example_exit::status_of_current_exception("hf_isotropic");
   }
   return 0;
 }

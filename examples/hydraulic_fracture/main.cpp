@@ -22,8 +22,11 @@
 // initiation/breakdown frames, the running peak). --restart FILE (same options otherwise)
 // continues without rebuilding the specimen, and every output file and summary.json (but the
 // wall_time_* fields) equal those of an uninterrupted run. --stop-after-steps N ends the run
-// after flow step N as if it had been killed there (no summary; exit status 3): the
+// after flow step N as if it had been killed there (no summary; exit status 5): the
 // deterministic interruption of tests/restart.
+//
+// Exit status, the validation before the first step, the lock of DIR and --overwrite:
+// docs/failure.md (common/exit_codes.hpp, common/hf_options.hpp, common/output_folder.hpp).
 //
 // Writes DIR/summary.json, DIR/pressure_time.csv (+ pressure.csv for the picture insets),
 // DIR/pressure_time.png (initiation and breakdown marked), DIR/frames/{initiation,breakdown,end}/
@@ -43,7 +46,10 @@
 #include <hfdem/io/simulation_output.hpp>
 
 #include "checkpointing.hpp"
+#include "cli_checks.hpp"
+#include "exit_codes.hpp"
 #include "hf_options.hpp"
+#include "output_folder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -163,7 +169,15 @@ frame get_frame(const io::archive_reader& r, const std::string& name) {
 }
 
 flow::residual_closure::params read_aperture(const std::string& path) {
-  const auto tbl = toml::parse_file(path);
+  toml::table tbl;
+  try {
+    tbl = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto line = e.source().begin.line;
+    throw invalid_parameter("hfdem: parameter '--aperture' file '" + path + "'" +
+                            (line > 0 ? " line " + std::to_string(line) : std::string()) + ": " +
+                            std::string(e.description()));
+  }
   const auto* a = tbl["aperture"].as_table();
   if (!a) throw invalid_parameter("hfdem: parameter 'aperture' file '" + path + "' has no [aperture] table");
   flow::residual_closure::params p{};
@@ -183,7 +197,7 @@ int main(int argc, char** argv) {
   double c_inj = 0;
   std::uint64_t mech = 20, vtk_every = 25, stop_after = 0;
   double pstep = hfdem::experiment::hf_params{}.pressure_step, ufr = 1e-2;
-  bool quiet = false, dry = false;
+  bool quiet = false, dry = false, overwrite = false;
   example_hf::hf_options shared;  // options shared with hf_isotropic (common/hf_options.hpp)
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
   app.add_option("--out", out, "output directory")->required();
@@ -195,22 +209,24 @@ int main(int argc, char** argv) {
                  "injection-system compliance per metre of thickness [m^3/Pa/m], added to the wellbore's storage (default 0)");
   app.add_option("--rate", rate, "injection rate [m^3/s] (SPEC: 1.6667e-9 = 0.1 cc/min)");
   app.add_option("--tensile-strength", tensile, "T for the classical criteria [Pa] (default: the material's)");
-  app.add_option("--mech-steps", mech, "minimum mechanical steps per flow step");
+  app.add_option("--mech-steps", mech, "minimum mechanical steps per flow step")->transform(example_cli::whole(1, 1000000));
   app.add_option("--ufr", ufr, "network force ratio that ends the mechanical sub-steps");
   app.add_option("--pressure-step", pstep, "target wellbore pressure change per flow step [Pa]");
-  app.add_option("--vtk-every", vtk_every, "VTK snapshot every N flow steps (0: none)");
+  app.add_option("--vtk-every", vtk_every, "VTK snapshot every N flow steps (0: none)")->transform(example_cli::whole());
   app.add_flag("--dry-pores", dry, "dry domains are P = 0 sinks until filled (default: saturated at P = 0)");
   example_hf::add_hf_options(app, shared);
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_option("--checkpoint-every", every, "write DIR/checkpoint.hfdem every N flow steps, or every T flow seconds (Ts)");
   app.add_option("--restart", restart, "continue from this checkpoint (same options otherwise)");
-  app.add_option("--stop-after-steps", stop_after, "stop after flow step N as if killed (exit status 3; for restart tests)");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--stop-after-steps", stop_after, "stop after flow step N as if killed (exit status 5; for restart tests)")
+      ->transform(example_cli::whole());
+  app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
+  if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    ex::hf_params p{.sample = ex::hf_sample_by_name(sample)};
+    ex::hf_params p{.sample = example_cli::with_flag("--sample", [&]() -> const ex::hf_sample& { return ex::hf_sample_by_name(sample); })};
     example_hf::apply_hf_options(shared, p);
-    if (rmin > 0) p.r_min = rmin;
+    if (app.count("--rmin")) p.r_min = rmin;
     p.fluid_bulk_modulus = kf;
     p.injection_compliance = c_inj;
     p.injection_rate = rate;
@@ -222,8 +238,11 @@ int main(int argc, char** argv) {
     if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
     if (!params_file.empty()) p.micro = ex::material_from(ex::read_toml_subset(params_file));
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
+    // every value checked, naming its flag, before anything is built or written
+    if (app.count("--tensile-strength")) require_closed("--tensile-strength", tensile, 0.0, 1e9);
+    example_hf::validate_hf_params(p, app.count("--rmin") > 0, app.count("--tensile-strength") ? tensile : std::nan(""));
     ex::hydraulic_fracture hf(p);
-    fs::create_directories(out);
+    const example_output::output_folder folder(out, "hydraulic_fracture", {.overwrite = overwrite, .restart = !restart.empty()});
     // output cursors (checkpoint sections run.*); options that change the outputs must match
     const std::string run_options = "vtk_every=" + std::to_string(vtk_every);
     const std::string ckpt_path = out + "/checkpoint.hfdem";
@@ -302,7 +321,7 @@ int main(int argc, char** argv) {
       csv->close();
       std::fprintf(stderr, "%s: stopped after flow step %llu (--stop-after-steps); continue with --restart %s\n",
                    sample.c_str(), (unsigned long long)hf.flow_steps(), ckpt_path.c_str());
-      return 3;
+      return example_exit::stopped;
     }
     vtk.write(hf.sim(), hf.flow().flow_time());
     csv->close();
@@ -449,14 +468,14 @@ int main(int argc, char** argv) {
     j["wall_time_build_s"] = t_build;
     j["wall_time_injection_s"] = t_inject;
     j["wall_time_s"] = wall;
-    io::write_json_atomic(out + "/summary.json", j);
+    io::write_json_atomic(folder.draft_summary(), j);  // summary.json at the end (commit_summary)
 
     // ---- pressure.csv for the insets, pictures
     {
       io::csv_writer w(out + "/pressure.csv", {"time_s", "wellbore_pressure_MPa", "fracture_length_m"});
       for (std::size_t k = 0; k < t.size(); ++k) w.row(t[k], P[k] / 1e6, length[k]);
     }
-    io::make_picture({"pressure-time", out + "/pressure_time.csv", "--summary", out + "/summary.json", "--out",
+    io::make_picture({"pressure-time", out + "/pressure_time.csv", "--summary", folder.draft_summary(), "--out",
                       out + "/pressure_time.png"},
                      {.quiet = quiet});
     const double pm = 1.1 * ev.breakdown_pressure / 1e6, tm = t.back();
@@ -464,6 +483,7 @@ int main(int argc, char** argv) {
     if (f_init.set) write_frame(f_init, hf, fs::path(out) / "frames" / "initiation", sample + " at initiation", pm, tm, quiet);
     if (f_peak.set) write_frame(f_peak, hf, fs::path(out) / "frames" / "breakdown", sample + " at breakdown", pm, tm, quiet);
     write_frame(f_end, hf, fs::path(out) / "frames" / "end", sample + " at the end", pm, tm, quiet);
+    folder.commit_summary();
 
     std::printf("%s (%s, %zu discs): initiation %.3f MPa (first wellbore break %.3f MPa), breakdown %.3f MPa at %.4g s, "
                 "stabilised %.3f MPa, azimuth %.1f deg, cracks %zu T / %zu S, H-W %.2f MPa, H-F %.2f MPa, %.1f s\n",
@@ -472,9 +492,8 @@ int main(int argc, char** argv) {
                 ev.stabilised ? ev.stabilised_pressure / 1e6 : std::nan(""), an::angle_to_reference(geo.axis) * rad2deg,
                 hf.sim().cracks.count(failure_mode::tension), hf.sim().cracks.count(failure_mode::shear), hw / 1e6,
                 hfair / 1e6, wall);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "hydraulic_fracture: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    return example_exit::status_of_current_exception("hydraulic_fracture");
   }
   return 0;
 }

@@ -3,7 +3,8 @@
 // genesis), install 1 MPa isotropic stress with the servo walls, write DIR/summary.json and
 // DIR/specimen.vtp, the VTK series (particles/contacts/walls .pvd), the picture CSVs and
 // DIR/specimen.png (when python3 with matplotlib is there; it says so when not).
-//   rock_specimen --material mortar --out DIR [--seed N] [--rmin m] [--quiet]
+//   rock_specimen --material mortar --out DIR [--seed N] [--rmin m] [--quiet] [--overwrite]
+// Exit status, validation, the lock of DIR and --overwrite: docs/failure.md.
 #include <CLI/CLI.hpp>
 
 #include <hfdem/io/json.hpp>
@@ -12,6 +13,9 @@
 #include <hfdem/io/simulation_output.hpp>
 #include <hfdem/specimen/genesis.hpp>
 
+#include "cli_checks.hpp"
+#include "exit_codes.hpp"
+#include "output_folder.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -26,21 +30,26 @@ int main(int argc, char** argv) {
   std::string material = "mortar", out = "rock_specimen_out";
   std::uint64_t seed = 1;
   double rmin = 0, confinement = 1e6;
-  bool quiet = false;
+  bool quiet = false, overwrite = false;
   app.add_option("--material", material, "lean_shale, rich_shale, sandstone1, sandstone2 or mortar");
   app.add_option("--out", out, "output directory")->required();
-  app.add_option("--seed", seed, "packing seed");
+  app.add_option("--seed", seed, "packing seed")->transform(example_cli::whole());
   app.add_option("--rmin", rmin, "smallest radius [m] (default: the material's 0.3 mm)");
   app.add_option("--confinement", confinement, "isotropic confining stress [Pa]");
   app.add_flag("--quiet,-q", quiet, "no progress output");
-  CLI11_PARSE(app, argc, argv);
+  app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
+  if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
 
   try {
-    const auto& mat = specimen::material_by_name(material);
-    specimen::genesis_params p{.width = mat.width, .height = mat.height, .r_min = rmin > 0 ? rmin : mat.r_min,
+    const auto& mat = example_cli::with_flag("--material", [&]() -> const specimen::material& {
+      return specimen::material_by_name(material);
+    });
+    specimen::genesis_params p{.width = mat.width, .height = mat.height, .r_min = app.count("--rmin") ? rmin : mat.r_min,
                                .ratio = mat.ratio, .seed = seed};
+    if (app.count("--rmin")) require_positive("--rmin", rmin);
     p.validate();
-    std::filesystem::create_directories(out);
+    require_positive("--confinement", confinement);
+    const example_output::output_folder folder(out, "rock_specimen", {.overwrite = overwrite});
     const auto t0 = std::chrono::steady_clock::now();
     simulation<specimen::genesis_model> sim;
     specimen::genesis_report rep;
@@ -94,7 +103,7 @@ int main(int argc, char** argv) {
     j["cycles_confinement"] = double(conf.cycles);
     j["wall_time_genesis_s"] = t_genesis;
     j["wall_time_s"] = wall_time;
-    io::write_json_atomic(out + "/summary.json", j);
+    io::write_json_atomic(folder.draft_summary(), j);  // summary.json at the end (commit_summary)
     io::particles_polydata(sim).write(out + "/specimen.vtp");  // the same layer as the series' particles
     io::vtk_series series(out);  // particles, contacts/bonds and walls, one .pvd per layer
     series.write(sim, 0.0);
@@ -104,15 +113,15 @@ int main(int argc, char** argv) {
                           out + "/specimen.png"},
                          {.quiet = quiet}))
       if (!quiet) std::fprintf(stderr, "rock_specimen: wrote %s/specimen.png\n", out.c_str());
+    folder.commit_summary();
     std::printf("%s seed %llu: %zu discs, %zu bonds, porosity %.4f (interior %.4f, attempt %d), floaters %zu -> %zu, "
                 "walls at sigma_0 %.3f %.3f %.3f %.3f, confined %.3f %.3f %.3f %.3f MPa, %.1f s\n",
                 std::string(mat.name).c_str(), (unsigned long long)seed, sim.particles.size(), sim.bond_count(),
                 specimen::porosity(sim, v), rep.porosity_interior, rep.attempts, rep.floaters_initial, rep.floaters,
                 st0[0] / 1e6, st0[1] / 1e6, st0[2] / 1e6, st0[3] / 1e6, st[0] / 1e6, st[1] / 1e6, st[2] / 1e6,
                 st[3] / 1e6, wall_time);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rock_specimen: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    return example_exit::status_of_current_exception("rock_specimen");
   }
   return 0;
 }

@@ -51,7 +51,10 @@ TEST_CASE("simulation VTK layers and picture CSVs carry the simulation's sizes")
   const auto walls = slurp(dir / "walls_000000.vtp");
   CHECK(attr(walls, "NumberOfLines") == "1");
   const auto pvd = slurp(dir / "particles.pvd");
-  CHECK(pvd.find("particles_000001.vtp") != std::string::npos);
+  // entries are relative to the .pvd's own folder (the .vtp files sit beside it), whatever
+  // the working directory is
+  CHECK(pvd.find("file=\"particles_000001.vtp\"") != std::string::npos);
+  CHECK(pvd.find("..") == std::string::npos);
   io::write_picture_csvs(sim, dir);
   const auto table = io::read_csv((dir / "particles.csv").string());
   REQUIRE(table.columns.size() == 3);

@@ -13,3 +13,27 @@ if(HFDEM_PYTHON)
   set_tests_properties("io: hfdem_plots subcommands make PNGs of the promised size"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# Real-client check of the VTK series (issue 23): rock_specimen and a coarse hydraulic_fracture
+# run with --out relative, absolute and with "..", every .pvd entry resolved from the .pvd's
+# folder and read with VTK's vtkXMLPolyDataReader (Debian python3-vtk9; skipped, status 77,
+# when it is missing).
+if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
+  execute_process(COMMAND ${HFDEM_PYTHON} -c "import vtkmodules.vtkIOXML"
+                  RESULT_VARIABLE _hfdem_no_vtk OUTPUT_QUIET ERROR_QUIET)
+  if(_hfdem_no_vtk)
+    message(STATUS "hfdem: python3-vtk9 not found: the 'io: ... vtkXMLPolyDataReader' tests will be skipped")
+  endif()
+  add_test(NAME "io: rock_specimen .pvd entries resolve and open in vtkXMLPolyDataReader for any --out"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_vtk_client.py
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/vtk_client_rock_specimen
+                   -- $<TARGET_FILE:rock_specimen> --material mortar --rmin 2e-3 --quiet)
+  add_test(NAME "io: hydraulic_fracture .pvd entries resolve and open in vtkXMLPolyDataReader for any --out"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_vtk_client.py
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/vtk_client_hydraulic_fracture
+                   -- $<TARGET_FILE:hydraulic_fracture> --sample mortar --rmin 1.3e-3 --pressure-step 0.5e6
+                      --vtk-every 5 --max-post-reach-fraction 0.5 --quiet)
+  set_tests_properties("io: rock_specimen .pvd entries resolve and open in vtkXMLPolyDataReader for any --out"
+                       "io: hydraulic_fracture .pvd entries resolve and open in vtkXMLPolyDataReader for any --out"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

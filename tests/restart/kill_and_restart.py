@@ -6,7 +6,7 @@
                       [--changed-option="ARG ..."] -- ARGS...
 
 1. EXE ARGS --out DIR/A                                   (the uninterrupted run)
-2. EXE ARGS --out DIR/B --checkpoint-every E OPT N        (stopped as if killed: status 3)
+2. EXE ARGS --out DIR/B --checkpoint-every E OPT N        (stopped on request: status 5)
 3. damaged copies of DIR/B/checkpoint.hfdem (truncated, one flipped byte, another content
    version with a valid checksum) and a restart with other options (--changed-option) are
    refused with a non-zero status and a message naming the reason; the .prev is kept
@@ -108,8 +108,8 @@ def main():
     p = run([o.exe] + args + ["--out", A], expect=0)
     check(p.returncode == 0, "uninterrupted run ends with status 0")
 
-    p = run([o.exe] + args + ["--out", B, "--checkpoint-every", o.every, o.stop_option, o.stop], expect=3)
-    check(p.returncode == 3, "the run stopped by %s %s ends with status 3" % (o.stop_option, o.stop))
+    p = run([o.exe] + args + ["--out", B, "--checkpoint-every", o.every, o.stop_option, o.stop], expect=5)
+    check(p.returncode == 5, "the run stopped by %s %s ends with status 5 (docs/failure.md)" % (o.stop_option, o.stop))
     ck = os.path.join(B, "checkpoint.hfdem")
     check(os.path.exists(ck), "a checkpoint was written before the stop")
     prev = [n for n in os.listdir(B) if n.startswith("checkpoint.hfdem") and n.endswith(".prev")]
@@ -132,11 +132,11 @@ def main():
         with open(path, "wb") as f:
             f.write(content)
         p = run([o.exe] + args + ["--out", os.path.join(o.work, "refused"), "--restart", path])
-        check(p.returncode not in (0, 3) and reason in p.stderr and "refused" in p.stderr,
+        check(p.returncode == 2 and reason in p.stderr and "refused" in p.stderr,
               "a %s checkpoint is refused (status %d, message: %s)" % (name, p.returncode, p.stderr.strip()[-200:]))
     if o.changed_option:
         p = run([o.exe] + args + o.changed_option.split() + ["--out", os.path.join(o.work, "refused"), "--restart", ck])
-        check(p.returncode not in (0, 3) and "refused" in p.stderr and ("options" in p.stderr or "parameters" in p.stderr),
+        check(p.returncode == 2 and "refused" in p.stderr and ("options" in p.stderr or "parameters" in p.stderr),
               "a restart with other options (%s) is refused" % o.changed_option)
 
     p = run([o.exe] + args + ["--out", B, "--checkpoint-every", o.every, "--restart", ck], expect=0)

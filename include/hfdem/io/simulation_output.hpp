@@ -218,8 +218,10 @@ class vtk_series {
     std::snprintf(tag, sizeof tag, "_%06zu.vtp", count_++);
     auto put = [&](vtk_polydata vp, const char* name, pvd_writer& pvd) {
       vp.set_time(time);
-      const std::string file = std::string(name) + tag;
-      vp.write((dir_ / file).string(), enc_);
+      // the .vtp's own path (as the process sees it), which pvd_writer::add stores relative
+      // to the .pvd's folder (dir_): a bare name would be taken relative to the working directory
+      const std::string file = (dir_ / (std::string(name) + tag)).string();
+      vp.write(file, enc_);
       pvd.add(time, file);
     };
     put(particles_polydata(sim), "particles", particles_);
