@@ -50,6 +50,35 @@ class output_folder {
     fs::create_directories(dir_, ec);
     if (ec) hfdem::io::detail::throw_io("create the output folder (--out)", dir_, ec.value());
     lock();
+    try {
+      check_and_clear(example, o);
+    } catch (...) {
+      release();  // a refused folder keeps no lock file of this run
+      throw;
+    }
+  }
+  output_folder(const output_folder&) = delete;
+  output_folder& operator=(const output_folder&) = delete;
+
+  /// Releases the lock (and removes the lock file, if it is still the one this run holds).
+  ~output_folder() { release(); }
+
+  const std::string& path() const noexcept { return dir_; }
+  std::string lock_path() const { return dir_ + "/" + lock_name; }
+  std::string summary_path() const { return dir_ + "/summary.json"; }
+  /// Where the example writes its summary until commit_summary().
+  std::string draft_summary() const { return draft_summary_in(dir_); }
+  static std::string draft_summary_in(const std::string& dir) { return dir + "/" + draft_name; }
+  /// The last step of a run: draft_summary() becomes summary.json (rename: atomic).
+  void commit_summary() const {
+    if (std::rename(draft_summary().c_str(), summary_path().c_str()) != 0)
+      hfdem::io::detail::throw_io("rename '" + draft_summary() + "' to", summary_path());
+  }
+
+ private:
+  void check_and_clear(const std::string& example, folder_options o) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
     if (!o.restart) {
       std::vector<fs::path> old;
       for (const auto& e : fs::directory_iterator(dir_, ec))
@@ -80,30 +109,16 @@ class output_folder {
       fs::remove(summary_path(), ec);  // the end of an earlier run of this folder is no longer the end
     }
   }
-  output_folder(const output_folder&) = delete;
-  output_folder& operator=(const output_folder&) = delete;
 
-  /// Releases the lock (and removes the lock file, if it is still the one this run holds).
-  ~output_folder() {
+  void release() noexcept {
+    if (fd_ < 0) return;
     struct stat a {}, b {};
     if (::fstat(fd_, &a) == 0 && ::stat(lock_path().c_str(), &b) == 0 && a.st_ino == b.st_ino && a.st_dev == b.st_dev)
       ::unlink(lock_path().c_str());
     ::close(fd_);
+    fd_ = -1;
   }
 
-  const std::string& path() const noexcept { return dir_; }
-  std::string lock_path() const { return dir_ + "/" + lock_name; }
-  std::string summary_path() const { return dir_ + "/summary.json"; }
-  /// Where the example writes its summary until commit_summary().
-  std::string draft_summary() const { return draft_summary_in(dir_); }
-  static std::string draft_summary_in(const std::string& dir) { return dir + "/" + draft_name; }
-  /// The last step of a run: draft_summary() becomes summary.json (rename: atomic).
-  void commit_summary() const {
-    if (std::rename(draft_summary().c_str(), summary_path().c_str()) != 0)
-      hfdem::io::detail::throw_io("rename '" + draft_summary() + "' to", summary_path());
-  }
-
- private:
   void lock() {
     // flock the file, then check that the path still names the file locked (a run ending
     // removes its lock file; one that opened it just before must not keep a removed inode)

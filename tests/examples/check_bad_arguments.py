@@ -6,8 +6,8 @@
    as the user wrote it, and nothing is written (the --out folder is missing or empty);
 2. a run into a folder locked by another run (flock on DIR/.hfdem.lock, held here) exits 4 and
    names the lock file and its holder's pid;
-3. a fresh run into a non-empty folder exits 2 and leaves the folder alone, without --overwrite,
-   and with --overwrite when no example wrote the folder;
+3. a fresh run into a non-empty folder exits 2 and leaves the folder as it was (no lock file
+   left either), without --overwrite, and with --overwrite when no example wrote the folder;
 4. (rock_specimen, a 4 s run) a finished run leaves summary.json and neither the lock nor the
    summary draft; a second fresh run into it exits 2; with --overwrite it exits 0 and the old
    files are gone; "--seed 010" is seed 10 (not octal 8).
@@ -159,14 +159,11 @@ def main():
     keep = os.path.join(full, "notes.txt")
     with open(keep, "w") as f:
         f.write("not an output\n")
-    rc, err = run(exe, valid + ["--out", full])
-    check(rc == 2 and "--overwrite" in err and os.path.exists(keep),
-          "%s into a non-empty --out: exit %s (want 2), folder kept: %s, stderr: %s" %
-          (name, rc, os.path.exists(keep), short(err)))
-    rc, err = run(exe, valid + ["--out", full, "--overwrite"])
-    check(rc == 2 and "--overwrite" in err and os.path.exists(keep),
-          "%s --overwrite into a folder no example wrote: exit %s (want 2), folder kept: %s, stderr: %s" %
-          (name, rc, os.path.exists(keep), short(err)))
+    for extra, what in (([], "into a non-empty --out"), (["--overwrite"], "--overwrite into a folder no example wrote")):
+        rc, err = run(exe, valid + ["--out", full] + extra)
+        kept = sorted(os.listdir(full)) == ["notes.txt"]
+        check(rc == 2 and "--overwrite" in err and kept,
+              "%s %s: exit %s (want 2), folder left as it was: %s, stderr: %s" % (name, what, rc, kept, short(err)))
 
     # 4. a whole run (rock_specimen only: 4 s)
     if name == "rock_specimen":
