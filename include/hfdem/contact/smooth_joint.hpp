@@ -74,6 +74,21 @@ struct smooth_joint {
     s.fn = s.fn0;
     s.bonded = p.sj_bonded;
   }
+  /// Install on a pair that comes within reach across the joint plane after the joint was
+  /// installed (simulation::register_joint_segment): dormant (side 0), unbonded (the filling's
+  /// bond exists only where discs touched at installation, as parallel bonds do), carrying
+  /// nothing and adding no stiffness until its discs first touch. compute() then activates it at
+  /// that configuration, from the geometry of that step alone: side from the line of centres,
+  /// u_n = 0, and the stress-free opening u_d = overlap / |n . n_j| (the overlap measured along
+  /// n_j, first order), so F_n = k_n A u_d of MODEL.md §4.2 step 1. A state that depends on the
+  /// step it was installed in would make a restarted run (which rebuilds the pair list at once)
+  /// differ from an uninterrupted one.
+  static void install_formed(const params&, state& s, const contact_kinematics<D, S>&) {
+    s = state{};
+    s.side = 0;
+  }
+  /// True while a joint installed by install_formed waits for its discs to touch.
+  static bool dormant(const state& s) { return s.side == 0; }
   /// The bonded joint's forces when it broke (crack log, MODEL.md §9); the current forces when
   /// it has not broken.
   static bond_report<S> report(const params& p, const state& s, const contact_kinematics<D, S>& k) {
@@ -87,7 +102,8 @@ struct smooth_joint {
   static failure_mode failure(const state& s) { return s.broke; }
   static bool keep_alive(const state&) { return true; }  // small-strain mode: never deleted (§4.1)
 
-  static contact_stiffness<S> stiffness(const params& p, const state&, const contact_kinematics<D, S>& k) {
+  static contact_stiffness<S> stiffness(const params& p, const state& s, const contact_kinematics<D, S>& k) {
+    if (dormant(s)) return {};  // a candidate pair, like an unloaded linear contact
     const S a = area(p, k);
     return {p.sj_kn * a, p.sj_ks * a, S(0)};
   }
@@ -98,11 +114,25 @@ struct smooth_joint {
     out.torque_free = true;
     s.broke = failure_mode::none;
     const vec<D, S>& nj = p.joint_normal;
+    bool activated = false;
+    if (dormant(s)) {  // install_formed: apart -> nothing; first touch -> installed here
+      if (k.overlap < 0) {
+        s.fn = 0;
+        s.slip = false;
+        return out;
+      }
+      const S cosine = k.normal.dot(nj);
+      s.side = cosine >= 0 ? 1 : -1;
+      s.ud = k.overlap / std::max(std::abs(cosine), S(1e-6));
+      activated = true;
+    }
     const S a = area(p, k);
     const S kn = p.sj_kn * a, ks = p.sj_ks * a;
-    // Displacement of surface 2 relative to surface 1.
+    // Displacement of surface 2 relative to surface 1 (none in the step that activates a
+    // formed joint: its u_n counts from this configuration).
     const vec<D, S> rel = k.dnormal * k.normal + k.dshear;
-    const vec<D, S> du = S(s.side) * (p.include_spin ? rel : k.dcentre);
+    const vec<D, S> du = activated ? vec<D, S>(vec<D, S>::Zero())
+                                   : vec<D, S>(S(s.side) * (p.include_spin ? rel : k.dcentre));
     const S dun = du.dot(nj);
     const vec<D, S> dus = du - dun * nj;
     s.un += dun;

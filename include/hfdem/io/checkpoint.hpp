@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file Checkpoint / restart of a simulation<M> (issue 3 item 5): the whole mechanical state
-/// (settings, particles, the three contact arrays with their law histories, joint sets, walls,
+/// (settings, particles, the three contact arrays with their law histories, joint sets and
+/// registered joint segments, walls,
 /// servos, crack log, clocks and the pending-timestep flag) in one versioned, checksummed
 /// archive (io/binary_archive.hpp), written atomically with the previous file kept. Other
 /// parts of a run (flow state, RNG, output cursors) add their own sections through the
@@ -96,6 +97,7 @@ void save_checkpoint(const std::string& path, Sim& sim, Extra&& extra) {
   detail::put_contacts(w, "sim.wall_contacts", sim.wall_contacts);
   w.put("sim.joint_set_of", sim.joint_set_of);
   w.put("sim.joint_sets", detail::to_bytes(sim.joint_sets));
+  w.put("sim.joint_segments", detail::to_bytes(sim.joint_segments));
   // Walls: geometry and motion (names as text, one per line).
   std::vector<typename Sim::vec_t> wp;
   std::string names;
@@ -149,6 +151,10 @@ void load_checkpoint(const std::string& path, Sim& sim, Extra&& extra) {
   detail::get_contacts(r, "sim.wall_contacts", sim.wall_contacts);
   sim.joint_set_of = r.get<std::uint32_t>("sim.joint_set_of");
   detail::from_bytes(r.get<unsigned char>("sim.joint_sets"), sim.joint_sets, "sim.joint_sets");
+  // Registered joint planes (a file without the section has none: same content version).
+  sim.joint_segments.clear();
+  if (r.has("sim.joint_segments"))
+    detail::from_bytes(r.get<unsigned char>("sim.joint_segments"), sim.joint_segments, "sim.joint_segments");
   std::vector<typename Sim::vec_t> wp;
   detail::from_bytes(r.get<unsigned char>("sim.walls"), wp, "sim.walls");
   const std::string names = r.get_string("sim.wall_names");

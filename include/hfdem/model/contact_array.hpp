@@ -17,6 +17,7 @@ namespace hfdem {
 enum contact_flag : std::uint8_t {
   contact_replaced = 1,  ///< the pair is carried by a smooth joint; this contact is inert
   contact_pinned = 2,    ///< kept alive whatever the gap (a flow pipe sits on it)
+  contact_formed = 4,    ///< joint contact that formed across a registered joint segment after installation
 };
 
 template <class Law, Dimension D, Scalar S>
@@ -81,11 +82,17 @@ struct contact_array {
   }
 };
 
+/// The default `on_new` of merge_contacts: nothing.
+struct ignore_new_contact {
+  void operator()(std::size_t) const noexcept {}
+};
+
 /// Merge sorted candidates into the sorted contacts of `old`, writing `out`: a candidate that
-/// exists keeps its state; an old contact that is no candidate survives only if keep(k).
-template <class Law, Dimension D, Scalar S, class Keep>
+/// exists keeps its state; an old contact that is no candidate survives only if keep(k);
+/// on_new(m) is called with the slot m in `out` of every candidate that is a new contact.
+template <class Law, Dimension D, Scalar S, class Keep, class OnNew = ignore_new_contact>
 void merge_contacts(const contact_array<Law, D, S>& old, std::span<const search::pair_ij> cand,
-                    contact_array<Law, D, S>& out, Keep&& keep) {
+                    contact_array<Law, D, S>& out, Keep&& keep, OnNew&& on_new = OnNew{}) {
   out.resize(old.size() + cand.size());
   std::size_t a = 0, b = 0, m = 0;
   auto less = [](search::pair_ij x, search::pair_ij y) { return x.i < y.i || (x.i == y.i && x.j < y.j); };
@@ -94,6 +101,7 @@ void merge_contacts(const contact_array<Law, D, S>& old, std::span<const search:
       if (keep(a)) out.copy_from(old, a, m++);
       ++a;
     } else if (a == old.size() || less(cand[b], old.pair[a])) {
+      on_new(m);
       out.make_new(cand[b], m++);
       ++b;
     } else {

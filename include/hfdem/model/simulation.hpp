@@ -72,6 +72,13 @@ class simulation {
   contact_array<contact_law, D, S> contacts;    ///< disc–disc contacts, sorted by pair
   contact_array<joint_law, D, S> joints;        ///< smooth-joint contacts, sorted by pair
   std::vector<std::uint32_t> joint_set_of;      ///< joint set of each joint contact
+  /// A joint plane that exists whether or not discs touch across it (2D): pairs that come
+  /// within reach across the segment a-b later become joint contacts of `set`.
+  struct joint_segment {
+    vec_t a = vec_t::Zero(), b = vec_t::Zero();  ///< ends [m]
+    std::uint32_t set = 0;                       ///< joint set
+  };
+  std::vector<joint_segment> joint_segments;    ///< registered by register_joint_segment
   contact_array<wall_law, D, S> wall_contacts;  ///< (wall, particle) contacts
 
   S time = 0;                 ///< mechanical clock [s]
@@ -208,10 +215,19 @@ class simulation {
     }
     if (!rebuild) return;
     search_.rebuild(view, std::max(settings.contact_margin, extra_margin_));
-    merge_contacts(contacts, search_.pairs(), scratch_contacts_, [&](std::size_t k) {
+    auto keep = [&](std::size_t k) {
       return contact::keep_alive<contact_law>(contacts.state[k]) || contacts.flags[k] != 0;
-    });
-    std::swap(contacts, scratch_contacts_);
+    };
+    if (joint_segments.empty()) {
+      merge_contacts(contacts, search_.pairs(), scratch_contacts_, keep);
+      std::swap(contacts, scratch_contacts_);
+    } else {  // registered joint planes: new pairs across them become joints (register_joint_segment)
+      new_contacts_.clear();
+      merge_contacts(contacts, search_.pairs(), scratch_contacts_, keep,
+                     [&](std::size_t m) { new_contacts_.push_back(m); });
+      std::swap(contacts, scratch_contacts_);
+      form_joints(new_contacts_);
+    }
     rebuild_wall_candidates();
     build_adjacency();
     wall_ref_.resize(walls.size());
@@ -266,19 +282,13 @@ class simulation {
     extra_margin_ = std::max(S(0), gap_tol);
     update_contacts(true);
     extra_margin_ = 0;
-    auto orient = [](const vec_t& p, const vec_t& q, const vec_t& r) {
-      return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
-    };
     std::vector<std::size_t> made;
     for (std::size_t c = 0; c < contacts.size(); ++c) {
       if (contacts.flags[c] & contact_replaced) continue;
       const auto [i, j] = contacts.pair[c];
-      const vec_t& xa = particles.position[i];
-      const vec_t& xb = particles.position[j];
       const auto k = pair_kinematics(i, j, S(0));
       if (k.gap() > gap_tol) continue;
-      const S o1 = orient(a, b, xa), o2 = orient(a, b, xb), o3 = orient(xa, xb, a), o4 = orient(xa, xb, b);
-      if (!((o1 > 0) != (o2 > 0) && o1 != 0 && o2 != 0 && (o3 > 0) != (o4 > 0) && o3 != 0 && o4 != 0)) continue;
+      if (!segments_cross(a, b, particles.position[i], particles.position[j])) continue;
       made.push_back(c);
     }
     for (std::size_t c : made) {
@@ -299,6 +309,37 @@ class simulation {
     topology_dirty_ = true;
     dt_dirty_ = true;
     return made.size();
+  }
+
+  /// \brief Register the segment a-b as a joint plane of set `set` (MODEL.md §4.3, 2D): the
+  /// plane exists whether or not two discs touch across it. Every disc–disc pair of the contact
+  /// list now, and every pair that enters it at a later rebuild (surface gap <= contact_margin +
+  /// skin), whose centre segment properly crosses a-b and which is no joint yet becomes a joint
+  /// contact of `set` installed by joint_law::install_formed (dormant until its discs touch,
+  /// then unbonded and stress-free at first touch) and flagged contact_formed. Call install_joint first for the pairs that
+  /// touch now (they keep the joint's own installation: carried force, bond). Returns the
+  /// joint contacts created now. The segments are part of the checkpoint.
+  std::size_t register_joint_segment(std::size_t set, const vec_t& a, const vec_t& b) {
+    static_assert(std::is_same_v<D, dim2>, "register_joint_segment: joint segments are 2D");
+    static_assert(requires(const typename joint_law::params& p, typename joint_law::state& s, const kinematics& k) {
+      joint_law::install_formed(p, s, k);
+    }, "register_joint_segment: model::joint_law needs static install_formed(params const&, state&, "
+       "contact_kinematics const&)");
+    if (set >= joint_sets.size()) throw_invalid("joint set", double(set), "[0, number of joint sets)");
+    for (int q = 0; q < 2; ++q) {
+      require_finite("joint segment a", a[q]);
+      require_finite("joint segment b", b[q]);
+    }
+    if (!((b - a).squaredNorm() > 0)) throw_invalid("joint segment length", (b - a).norm(), "(0, inf)");
+    joint_segments.push_back({a, b, static_cast<std::uint32_t>(set)});
+    const std::size_t before = joints.size();
+    update_contacts(true);  // pairs new to the list are formed here ...
+    std::vector<std::size_t> all(contacts.size());
+    for (std::size_t c = 0; c < all.size(); ++c) all[c] = c;
+    form_joints(all);       // ... the pairs already in it here
+    build_adjacency();
+    dt_dirty_ = true;
+    return joints.size() - before;
   }
 
   /// Remove the particles for which keep[i] is false (wellbore carving, floaters); contacts,
@@ -531,6 +572,48 @@ class simulation {
   }
 
  private:
+  /// True when the segments p-q and xa-xb properly cross (orientation tests on both; MODEL.md §4.3).
+  static bool segments_cross(const vec_t& p, const vec_t& q, const vec_t& xa, const vec_t& xb) {
+    auto orient = [](const vec_t& u, const vec_t& v, const vec_t& w) {
+      return (v - u).x() * (w - u).y() - (v - u).y() * (w - u).x();
+    };
+    const S o1 = orient(p, q, xa), o2 = orient(p, q, xb), o3 = orient(xa, xb, p), o4 = orient(xa, xb, q);
+    return (o1 > 0) != (o2 > 0) && o1 != 0 && o2 != 0 && (o3 > 0) != (o4 > 0) && o3 != 0 && o4 != 0;
+  }
+
+  /// Contacts `cand` (indices into `contacts`) that are no joint and whose centre segment
+  /// crosses a registered joint segment become formed joints of the first such segment's set.
+  void form_joints(const std::vector<std::size_t>& cand) {
+    if constexpr (std::is_same_v<D, dim2>) {
+      std::size_t made = 0;
+      for (std::size_t c : cand) {
+        if (contacts.flags[c] & contact_replaced) continue;
+        const auto [i, j] = contacts.pair[c];
+        const vec_t& xa = particles.position[i];
+        const vec_t& xb = particles.position[j];
+        for (const auto& sg : joint_segments) {
+          if (!segments_cross(sg.a, sg.b, xa, xb)) continue;
+          const auto k = pair_kinematics(i, j, S(0));
+          const std::size_t m = joints.size();
+          joints.resize(m + 1);
+          joints.make_new(contacts.pair[c], m);
+          joint_law::install_formed(joint_sets[sg.set], joints.state[m], k);
+          joints.flags[m] = contact_formed;
+          joint_set_of.push_back(sg.set);
+          contacts.state[c] = typename contact_law::state{};
+          contacts.flags[c] |= contact_replaced;
+          contacts.force[c].setZero();
+          ++made;
+          break;
+        }
+      }
+      if (made > 0) {
+        sort_joints();
+        dt_dirty_ = true;
+      }
+    }
+  }
+
   void rebuild_wall_candidates() {
     wall_pairs_.clear();
     const S cut = std::max(settings.contact_margin, extra_margin_) + search_.skin();
@@ -794,6 +877,7 @@ class simulation {
   contact_array<contact_law, D, S> scratch_contacts_;
   contact_array<wall_law, D, S> scratch_walls_;
   std::vector<search::pair_ij> wall_pairs_;
+  std::vector<std::size_t> new_contacts_;  ///< slots of new contacts at a rebuild (joint segments registered)
   std::vector<vec_t> wall_ref_;
   std::vector<std::uint32_t> adj_offset_, adj_, fill_;
   std::vector<S> ktr_, krot_, kwall_;
