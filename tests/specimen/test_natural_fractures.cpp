@@ -438,3 +438,56 @@ TEST_CASE("natural fractures: bad input is a named error and installs nothing") 
   throws_named([&] { (void)install_natural_fractures(sim, t, filling(), -1.0); }, "gap_tol", "-1");
   CHECK(sim.joints.size() == 0);
 }
+
+TEST_CASE("natural fractures: a run restarted from a checkpoint matches the uninterrupted one bit for bit") {
+  // Discs 0 and 1 meet across a registered plane (disc 1 free, so the joint force moves it);
+  // a restart rebuilds the pair list at once and may form the joint earlier than the
+  // uninterrupted run's next rebuild: the dormant joint must not change anything.
+  const double R = 1e-3, v = 0.5, t = 20 * pi / 180;
+  const auto box = rectangle_outline(-10 * R, -10 * R, 10 * R, 10 * R);
+  const std::vector<natural_fracture> f = {{.x = 0, .y = 0, .angle = 90, .through = true}};
+  auto make = [&](nf_sim& sim) {
+    sim.settings.contact.contact = {.emod = 1e9, .kratio = 1.0, .fric = 0.5};
+    sim.settings.timestep.dt = 1e-7;
+    sim.settings.search.skin = 0.2 * R;
+    sim.particles.add(vec2(-2 * R * std::cos(t), -2 * R * std::sin(t)), R, 2650);
+    sim.particles.add(vec2(2 * R * std::cos(t), 2 * R * std::sin(t)), R, 2650);
+    sim.particles.add(vec2(2 * R * std::cos(t) + 2.1 * R, 2 * R * std::sin(t)), R, 2650);
+    (void)install_natural_fractures(sim, fracture_traces(box, f), filling(false));
+    test::mech::prescribe(sim, 0, vec2(v, 0));
+    sim.particles.velocity[1] = vec2(-v, 0);
+    test::mech::prescribe(sim, 2, vec2(-v, 0));
+  };
+  const std::uint64_t total = 25000;
+  nf_sim ref;
+  make(ref);
+  ref.run(total);
+  REQUIRE(ref.joints.size() == 1);
+  REQUIRE(ref.joints.force[0].norm() > 0);  // they met
+  const auto path = (std::filesystem::temp_directory_path() / "hfdem_nf_restart.hfdem").string();
+  int earlier = 0;
+  for (std::uint64_t at : {3000u, 7700u, 11100u, 15400u, 19900u, 21300u, 21700u, 22100u, 22800u}) {
+    CAPTURE(at);
+    nf_sim a;
+    make(a);
+    a.run(at);
+    io::save_checkpoint(path, a);
+    nf_sim b;
+    io::load_checkpoint(path, b);
+    a.step();
+    b.step();
+    earlier += b.joints.size() > a.joints.size();  // the restart formed the joint first
+    b.run(total - at - 1);
+    CHECK(b.step_count == ref.step_count);
+    bool same = b.particles.position == ref.particles.position && b.particles.velocity == ref.particles.velocity;
+    CHECK(same);
+    REQUIRE(b.joints.size() == 1);
+    CHECK(b.joints.force[0] == ref.joints.force[0]);
+    const auto &x = b.joints.state[0], &y = ref.joints.state[0];
+    CHECK((x.fs == y.fs && x.fn0 == y.fn0 && x.un == y.un && x.ud == y.ud && x.fn == y.fn &&
+           x.slip_total == y.slip_total && x.side == y.side && x.bonded == y.bonded));
+  }
+  CHECK(earlier > 0);  // the case the test is about occurred
+  std::filesystem::remove(path);
+  std::filesystem::remove(path + ".prev");
+}

@@ -607,10 +607,9 @@ class simulation {
           break;
         }
       }
-      if (made > 0) {
-        sort_joints();
-        dt_dirty_ = true;
-      }
+      // No timestep re-estimate: a dormant joint adds no stiffness (and a restarted run,
+      // which forms them at its first rebuild, must keep the uninterrupted run's steps).
+      if (made > 0) sort_joints();
     }
   }
 
