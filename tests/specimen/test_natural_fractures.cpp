@@ -344,16 +344,27 @@ TEST_CASE("natural fractures: two discs pushed together across the plane after i
     test::mech::prescribe(sim, 0, vec2(v, 0));
     test::mech::prescribe(sim, 1, vec2(-v, 0));
     test::mech::prescribe(sim, 2, vec2(-v, 0));
-    bool apart_free = true;
+    bool apart_free = true, opening_ok = true;
+    int dormant_steps = 0;
     for (std::size_t steps = 0; steps < 100000; ++steps) {
       sim.step();
       const double dist = (sim.particles.position[1] - sim.particles.position[0]).norm();
       if (dist < 2 * R - 0.02 * R) break;
       // The last forces saw the positions before the step's move; those were apart as well.
       if (dist > 2 * R)
-        for (std::size_t c = 0; c < sim.joints.size(); ++c) apart_free = apart_free && sim.joints.force[c].norm() == 0;
+        for (std::size_t c = 0; c < sim.joints.size(); ++c) {
+          apart_free = apart_free && sim.joints.force[c].norm() == 0;
+          // Dormant: the opening u_n - u_d is the gap along n_j of the positions the step saw.
+          const vec2 dpre = sim.particles.position[1] - sim.particles.position[0] + vec2(2 * v * sim.settings.timestep.dt, 0);
+          const double gap_nj = (dpre.norm() - 2 * R) / std::abs(dpre.normalized().x());
+          const auto& st = sim.joints.state[c];
+          opening_ok = opening_ok && std::abs((st.un - st.ud) - gap_nj) <= 1e-9 * R;
+          ++dormant_steps;
+        }
     }
     CHECK(apart_free);
+    CHECK(opening_ok);
+    CHECK(dormant_steps > 100);
     REQUIRE(sim.joints.size() == 1);  // formed at a rebuild when the pair came within the skin
     CHECK(sim.joints.pair[0].i == 0);
     CHECK(sim.joints.pair[0].j == 1);

@@ -83,9 +83,12 @@ struct smooth_joint {
   /// n_j, first order), so F_n = k_n A u_d of MODEL.md §4.2 step 1. A state that depends on the
   /// step it was installed in would make a restarted run (which rebuilds the pair list at once)
   /// differ from an uninterrupted one.
-  static void install_formed(const params&, state& s, const contact_kinematics<D, S>&) {
+  /// While dormant, u_n - u_d is the current surface gap along n_j, g / |n . n_j| (what a
+  /// reader of the joint opening, e.g. a flow pipe, sees), set from each step's geometry.
+  static void install_formed(const params& p, state& s, const contact_kinematics<D, S>& k) {
     s = state{};
     s.side = 0;
+    s.ud = -k.gap() / std::max(std::abs(k.normal.dot(p.joint_normal)), S(1e-6));
   }
   /// True while a joint installed by install_formed waits for its discs to touch.
   static bool dormant(const state& s) { return s.side == 0; }
@@ -116,14 +119,14 @@ struct smooth_joint {
     const vec<D, S>& nj = p.joint_normal;
     bool activated = false;
     if (dormant(s)) {  // install_formed: apart -> nothing; first touch -> installed here
+      const S cosine = k.normal.dot(nj);
+      s.ud = k.overlap / std::max(std::abs(cosine), S(1e-6));
       if (k.overlap < 0) {
         s.fn = 0;
         s.slip = false;
         return out;
       }
-      const S cosine = k.normal.dot(nj);
       s.side = cosine >= 0 ? 1 : -1;
-      s.ud = k.overlap / std::max(std::abs(cosine), S(1e-6));
       activated = true;
     }
     const S a = area(p, k);

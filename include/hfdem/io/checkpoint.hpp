@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file Checkpoint / restart of a simulation<M> (issue 3 item 5): the whole mechanical state
-/// (settings, particles, the three contact arrays with their law histories, joint sets and
-/// registered joint segments, walls,
+/// (settings, particles, the three contact arrays with their law histories, joint sets and segments, walls,
 /// servos, crack log, clocks and the pending-timestep flag) in one versioned, checksummed
 /// archive (io/binary_archive.hpp), written atomically with the previous file kept. Other
 /// parts of a run (flow state, RNG, output cursors) add their own sections through the

@@ -316,9 +316,10 @@ class simulation {
   /// list now, and every pair that enters it at a later rebuild (surface gap <= contact_margin +
   /// skin), whose centre segment properly crosses a-b and which is no joint yet becomes a joint
   /// contact of `set` installed by joint_law::install_formed (dormant until its discs touch,
-  /// then unbonded and stress-free at first touch) and flagged contact_formed. Call install_joint first for the pairs that
-  /// touch now (they keep the joint's own installation: carried force, bond). Returns the
-  /// joint contacts created now. The segments are part of the checkpoint.
+  /// then unbonded and stress-free at first touch) and flagged contact_formed. Call
+  /// install_joint first for the pairs that touch now (they keep the joint's own installation:
+  /// carried force, bond). Returns the joint contacts created now. The segments are part of
+  /// the checkpoint. Without registered segments a rebuild is exactly what it was.
   std::size_t register_joint_segment(std::size_t set, const vec_t& a, const vec_t& b) {
     static_assert(std::is_same_v<D, dim2>, "register_joint_segment: joint segments are 2D");
     static_assert(requires(const typename joint_law::params& p, typename joint_law::state& s, const kinematics& k) {
