@@ -1,15 +1,21 @@
 # Every examples/<name>/main.cpp becomes build/examples/<name>.
-find_package(CLI11 QUIET)
-find_package(nlohmann_json QUIET)
-find_package(tomlplusplus QUIET)
+# The examples' command lines (CLI11), summary.json files (nlohmann-json) and parameter files
+# (toml++) are application code: the installed library needs none of them.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+# toml++ is used header-only (examples/common/parameter_toml.hpp prints floats with
+# std::to_chars), so only its include directory, not its shared-library target.
+get_target_property(HFDEM_TOMLPP_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 file(GLOB _mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
 foreach(m ${_mains})
   get_filename_component(_dir ${m} DIRECTORY)
   get_filename_component(_name ${_dir} NAME)
   file(GLOB _srcs CONFIGURE_DEPENDS ${_dir}/*.cpp)
   add_executable(${_name} ${_srcs})
-  target_link_libraries(${_name} PRIVATE hfdem_dev)
+  target_link_libraries(${_name} PRIVATE hfdem_dev CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  target_include_directories(${_name} SYSTEM PRIVATE ${HFDEM_TOMLPP_INCLUDE})
   target_compile_definitions(${_name} PRIVATE
     HFDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HFDEM_PYTHON="${HFDEM_PYTHON}")
   set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)

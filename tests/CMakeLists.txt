@@ -35,6 +35,16 @@ foreach(folder core contact search integrate flow boundary specimen model io ana
   endif()
 endforeach()
 
+# The examples' parameter files (examples/common/parameter_toml.hpp, toml++) are tested with
+# the calibration (test_model); their JSON files (json_output.hpp, nlohmann-json) with io.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+get_target_property(_tomlpp_include tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(test_model SYSTEM PRIVATE ${_tomlpp_include})  # header-only, as the examples
+target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(test_model PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
+target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
+
 # Extra registrations (python checks, package consumer) live in their own files.
 file(GLOB _extra CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
 foreach(f ${_extra})

@@ -56,7 +56,6 @@
 #include <hfdem/experiment/calibration_fit.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 
 #include "checkpointing.hpp"
@@ -71,6 +70,12 @@
 #include <string>
 #include <vector>
 
+#include "json_output.hpp"
+#include "parameter_toml.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
+
 using namespace hfdem;
 
 namespace {
@@ -84,8 +89,8 @@ void write_curve(const std::string& path, const experiment::test_history& h) {
   w.close();
 }
 
-io::json_value stat_json(const experiment::property_stat& s, double scale, const char* unit) {
-  io::json_value j = io::json_value::object();
+json stat_json(const experiment::property_stat& s, double scale, const char* unit) {
+  json j = json::object();
   j["mean"] = s.mean / scale;
   j["sd"] = s.sd / scale;
   j["unit"] = std::string(unit);
@@ -93,8 +98,8 @@ io::json_value stat_json(const experiment::property_stat& s, double scale, const
   return j;
 }
 
-io::json_value target_json(const specimen::quoted_value& q, double scale) {
-  io::json_value j = io::json_value::object();
+json target_json(const specimen::quoted_value& q, double scale) {
+  json j = json::object();
   j["value"] = q.value / scale;
   j["spread"] = q.spread / scale;
   return j;
@@ -174,10 +179,10 @@ int main(int argc, char** argv) {
 
   try {
     specimen::material mat = params_file.empty() ? specimen::material_by_name(material)
-                                                 : experiment::material_from(experiment::read_toml_subset(params_file));
+                                                 : example_params::material_from(example_params::read_parameter_file(params_file));
     experiment::calibration_targets targets = experiment::targets_of(mat);
     if (!target_file.empty()) {
-      targets = experiment::targets_from(experiment::read_toml_subset(target_file));
+      targets = example_params::targets_from(example_params::read_parameter_file(target_file));
       // the target file names the base rock: it is the start unless --params or --material say otherwise
       if (fit && params_file.empty() && !material_given) mat = specimen::material_by_name(targets.material);
     }
@@ -311,7 +316,7 @@ int main(int argc, char** argv) {
            << p.loading.strain_rate << " (biaxial " << p.biaxial_loading().strain_rate << ") per cycle: " << (fitted->accepted ? "accepted" : "NOT accepted") << "\n"
            << "confirmed E " << res.young.mean / 1e9 << " GPa, nu " << res.poisson.mean << ", UCS " << res.ucs.mean / 1e6
            << " MPa, c " << res.cohesion.mean / 1e6 << " MPa, phi " << res.friction_angle.mean << " deg";
-      std::ofstream(out + "/fitted.toml") << experiment::material_toml(mat, note.str());
+      std::ofstream(out + "/fitted.toml") << example_params::material_toml(mat, note.str());
     }
 
     // CSV curves.
@@ -336,21 +341,21 @@ int main(int argc, char** argv) {
     }
 
     // Mohr circles of the mean peaks.
-    io::json_value mohr = io::json_value::object();
-    io::json_value mt = io::json_value::array();
+    json mohr = json::object();
+    json mt = json::array();
     auto mean_peak = [&](auto get) {
       std::vector<double> xs;
       for (const auto& r : res.seeds) xs.push_back(get(r));
       return experiment::stat_of(xs).mean;
     };
     if (p.ucs) {
-      io::json_value t = io::json_value::object();
+      json t = json::object();
       t["sigma3_MPa"] = 0.0;
       t["sigma1_MPa"] = mean_peak([](const experiment::seed_run& r) { return r.ucs_stress; }) / 1e6;
       mt.push_back(t);
     }
     for (std::size_t c = 0; p.biaxial && c < p.confinements.size(); ++c) {
-      io::json_value t = io::json_value::object();
+      json t = json::object();
       t["sigma3_MPa"] = p.confinements[c] / 1e6;
       t["sigma1_MPa"] = mean_peak([&](const experiment::seed_run& r) { return r.biaxial[c].peak_stress; }) / 1e6;
       mt.push_back(t);
@@ -360,10 +365,10 @@ int main(int argc, char** argv) {
       mohr["cohesion_MPa"] = res.cohesion.mean / 1e6;
       mohr["friction_angle_deg"] = res.friction_angle.mean;
     }
-    io::write_json_atomic(out + "/mohr.json", mohr);
+    write_json_atomic(out + "/mohr.json", mohr);
 
     // summary.json
-    io::json_value j = io::json_value::object();
+    json j = json::object();
     j["material"] = std::string(mat.name);
     j["E_GPa"] = stat_json(res.young, 1e9, "GPa");
     j["nu"] = stat_json(res.poisson, 1, "-");
@@ -375,7 +380,7 @@ int main(int argc, char** argv) {
     j["E_2d_GPa"] = stat_json(res.young_2d, 1e9, "GPa");
     j["nu_2d"] = stat_json(res.poisson_2d, 1, "-");
     j["plane_convention"] = std::string(plane_strain ? "plane_strain" : "plane_stress");
-    io::json_value tg = io::json_value::object();
+    json tg = json::object();
     tg["E_GPa"] = target_json(mat.targets.young_modulus, 1e9);
     tg["nu"] = target_json(mat.targets.poisson_ratio, 1);
     tg["UCS_MPa"] = target_json(mat.targets.ucs, 1e6);
@@ -383,9 +388,9 @@ int main(int argc, char** argv) {
     tg["cohesion_MPa"] = target_json(mat.targets.cohesion, 1e6);
     tg["friction_deg"] = target_json(mat.targets.friction_angle, 1);
     j["targets"] = tg;
-    io::json_value seeds_j = io::json_value::array();
+    json seeds_j = json::array();
     for (const auto& r : res.seeds) {
-      io::json_value s = io::json_value::object();
+      json s = json::object();
       s["seed"] = double(r.seed);
       s["particles"] = double(r.genesis.particles);
       s["bonds"] = double(r.genesis.bonds);
@@ -397,12 +402,12 @@ int main(int argc, char** argv) {
       s["brazilian_MPa"] = r.brazilian_strength / 1e6;
       s["cohesion_MPa"] = r.cohesion / 1e6;
       s["friction_deg"] = r.friction_angle;
-      io::json_value bp = io::json_value::array();
+      json bp = json::array();
       for (const auto& b : r.biaxial) bp.push_back(b.peak_stress / 1e6);
       s["biaxial_peak_MPa"] = bp;
       // platen rate x this after the first crack (loading_params::cycles_to_peak)
       if (r.ucs) s["ucs_rate_factor"] = experiment::rate_factor_of(r.ucs->history, p.ucs_test(mat));
-      io::json_value bf = io::json_value::array();
+      json bf = json::array();
       for (std::size_t k = 0; k < r.biaxial.size(); ++k)
         bf.push_back(experiment::rate_factor_of(r.biaxial[k].history, p.biaxial_test(mat, k)));
       s["biaxial_rate_factor"] = bf;
@@ -410,7 +415,7 @@ int main(int argc, char** argv) {
       seeds_j.push_back(s);
     }
     j["seeds"] = seeds_j;
-    io::json_value set = io::json_value::object();
+    json set = json::object();
     set["strain_rate_per_cycle"] = p.loading.strain_rate;
     set["biaxial_strain_rate_per_cycle"] = p.biaxial_loading().strain_rate;
     set["elastic_speedup"] = p.loading.elastic_speedup;
@@ -425,13 +430,13 @@ int main(int argc, char** argv) {
     set["brazilian_stop_fraction"] = p.brazilian_stop.post_peak_fraction;
     set["brazilian_min_breaks_in_drop"] = double(p.brazilian_stop.min_breaks_in_drop);
     set["threads"] = double(p.threads);
-    set["fit_window"] = io::json_value::array({p.fit.lower_fraction, p.fit.upper_fraction});
+    set["fit_window"] = json::array({p.fit.lower_fraction, p.fit.upper_fraction});
     set["crack_free_window"] = p.fit.end_before_first_crack;  // window ended below the first crack
     j["settings"] = set;
     j["wall_time_s"] = res.wall_time;
     if (fitted) {
       const auto& f = *fitted;
-      io::json_value fpj = io::json_value::object();
+      json fpj = json::object();
       for (const auto& fd : experiment::micro_fields) fpj[std::string(fd.name)] = mat.*(fd.member);
       j["fitted_parameters"] = fpj;
       // the targets the fit used (a --target-file replaces the SPEC row)
@@ -439,13 +444,13 @@ int main(int argc, char** argv) {
       static constexpr const char* keys[] = {"E_GPa", "nu", "UCS_MPa", "tensile_MPa", "brazilian_MPa", "cohesion_MPa",
                                              "friction_deg"};
       static constexpr double scales[] = {1e9, 1, 1e6, 1e6, 1e6, 1e6, 1};
-      io::json_value tgf = io::json_value::object(), props = io::json_value::object();
+      json tgf = json::object(), props = json::object();
       for (std::size_t k = 0; k < experiment::fit_property_count; ++k) {
-        io::json_value t = io::json_value::object();
+        json t = json::object();
         t["value"] = tv[k] / scales[k];
         t["spread"] = std::numeric_limits<double>::quiet_NaN();
         tgf[keys[k]] = t;
-        io::json_value q = io::json_value::object();
+        json q = json::object();
         q["target"] = tv[k] / scales[k];
         q["confirmed"] = f.figures[k] / scales[k];
         q["error"] = f.errors[k];
@@ -456,7 +461,7 @@ int main(int argc, char** argv) {
         props[keys[k]] = q;
       }
       j["targets"] = tgf;
-      io::json_value fj = io::json_value::object();
+      json fj = json::object();
       fj["accepted"] = f.accepted;
       fj["properties"] = props;
       fj["stop_reason"] = f.stop_reason;
@@ -465,12 +470,12 @@ int main(int argc, char** argv) {
       fj["wall_time_s"] = f.wall_time;
       // The settings as fit_material ran them (fit_result::search_settings / confirm_settings).
       auto settings_json = [](const experiment::calibration_params& q) {
-        io::json_value o = io::json_value::object();
+        json o = json::object();
         o["seeds"] = double(q.seeds.size());
         o["size_factor"] = q.size_factor;
         o["strain_rate_per_cycle"] = q.loading.strain_rate;
         o["biaxial_strain_rate_per_cycle"] = q.biaxial_loading().strain_rate;
-        o["confinements_MPa"] = io::json_value::array();
+        o["confinements_MPa"] = json::array();
         for (double c : q.confinements) o["confinements_MPa"].push_back(c / 1e6);
         std::string t;
         for (auto [on, name] : {std::pair{q.tension, "tension"}, std::pair{q.ucs, "ucs"}, std::pair{q.biaxial, "biaxial"},
@@ -485,7 +490,7 @@ int main(int argc, char** argv) {
       fj["objective_power"] = fp.objective_power;
       j["fit"] = fj;
     }
-    io::write_json_atomic(out + "/summary.json", j);
+    write_json_atomic(out + "/summary.json", j);
 
     // Pictures.
     io::picture_options po{.quiet = quiet};

@@ -19,12 +19,17 @@
 #include <hfdem/experiment/hf_specimen.hpp>
 #include <hfdem/experiment/permeameter.hpp>
 #include <hfdem/io/atomic_file.hpp>
-#include <hfdem/io/json.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+
+#include "json_output.hpp"
+#include "parameter_toml.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
 
 using namespace hfdem;
 namespace ex = hfdem::experiment;
@@ -73,28 +78,17 @@ int main(int argc, char** argv) {
     const auto cal = ex::calibrate_aperture(sim, box.x0, box.x1, box.y0, box.y1, cp);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    {
-      char buf[2048];
-      std::snprintf(buf, sizeof buf,
-                    "# hfdem aperture calibration (calibrate_permeability, MODEL.md §8.9)\n"
-                    "material = \"%s\"\n"
-                    "target_md = %.9g\n"
-                    "measured_md = %.9g\n"
-                    "r_min = %.9g\n"
-                    "side = %.9g\n"
-                    "sigma_x = %.9g\n"
-                    "sigma_y = %.9g\n"
-                    "seed = %llu\n"
-                    "\n[aperture]\n"
-                    "residual_aperture = %.12g  # w0 [m]\n"
-                    "half_closure_force = %.12g  # F0 [N]\n"
-                    "tension_multiplier = %.12g  # m_w [-]\n",
-                    std::string(mat.name).c_str(), target_md, cal.permeability / ex::millidarcy, rmin, side, sx, sy,
-                    (unsigned long long)seed, cal.law.residual_aperture, cal.law.half_closure_force,
-                    cal.law.tension_multiplier);
-      io::write_file_atomic(out + "/aperture.toml", std::string(buf));
-    }
-    io::json_value j = io::json_value::object();
+    example_params::aperture_record rec{.material = std::string(mat.name),
+                                        .target_md = target_md,
+                                        .measured_md = cal.permeability / ex::millidarcy,
+                                        .r_min = rmin,
+                                        .side = side,
+                                        .sigma_x = sx,
+                                        .sigma_y = sy,
+                                        .seed = seed,
+                                        .law = cal.law};
+    io::write_file_atomic(out + "/aperture.toml", example_params::aperture_toml(rec));
+    json j = json::object();
     j["material"] = std::string(mat.name);
     j["target_md"] = target_md;
     j["measured_md"] = cal.permeability / ex::millidarcy;
@@ -104,9 +98,9 @@ int main(int argc, char** argv) {
     j["half_closure_force_N"] = cal.law.half_closure_force;
     j["tension_multiplier"] = cal.law.tension_multiplier;
     j["first_guess_m"] = cal.runs.front().residual_aperture;
-    auto runs = io::json_value::array();
+    auto runs = json::array();
     for (const auto& r : cal.runs) {
-      io::json_value o = io::json_value::object();
+      json o = json::object();
       o["residual_aperture_m"] = r.residual_aperture;
       o["permeability_md"] = r.permeability / ex::millidarcy;
       runs.push_back(o);
@@ -124,7 +118,7 @@ int main(int argc, char** argv) {
     j["mean_aperture_m"] = cal.last.mean_aperture;
     j["wall_time_specimen_s"] = t_spec;
     j["wall_time_s"] = wall;
-    io::write_json_atomic(out + "/summary.json", j);
+    write_json_atomic(out + "/summary.json", j);
     std::printf("%s: k target %.4g md, measured %.4g md after %zu permeameter runs; w0 = %.4g m, F0 = %.4g N, "
                 "m_w = %.2g (%zu discs, %.1f s)\n",
                 std::string(mat.name).c_str(), target_md, cal.permeability / ex::millidarcy, cal.runs.size(),

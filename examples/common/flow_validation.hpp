@@ -5,16 +5,18 @@
 /// disc packing as a simulation, the step-time schedule for the implicit solver, error norms,
 /// the domain VTK file and the profile pictures (tools/flow_profiles.py).
 #pragma once
+#include <CLI/CLI.hpp>
+
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/io/coupled_checkpoint.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 #include <hfdem/io/flow_output.hpp>
 #include <hfdem/io/vtk.hpp>
 #include <hfdem/model/simulation.hpp>
 
 #include "checkpointing.hpp"
+#include "json_output.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +24,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -48,41 +52,33 @@ struct options {
 /// The checkpoint of a run: DIR/checkpoint.hfdem (the previous one kept as .prev).
 inline std::string checkpoint_path(const options& o) { return o.out + "/checkpoint.hfdem"; }
 
-inline options parse(int argc, char** argv, const char* name) {
+/// Parses the command line (CLI11); `extra` adds the example's own options to the app.
+/// Prints the usage and exits 0 for --help; prints CLI11's message and exits 2 on a bad option.
+inline options parse(int argc, char** argv, const char* name,
+                     const std::function<void(CLI::App&)>& extra = {}) {
   options o;
-  for (int a = 1; a < argc; ++a) {
-    const std::string s = argv[a];
-    auto value = [&]() -> std::string {
-      if (a + 1 >= argc) {
-        std::fprintf(stderr, "%s: option %s needs a value\n", name, s.c_str());
-        std::exit(2);
-      }
-      return argv[++a];
-    };
-    if (s == "--out") o.out = value();
-    else if (s == "--scheme") o.scheme = value();
-    else if (s == "--quiet") o.quiet = true;
-    else if (s == "--restart") o.restart = value();
-    else if (s == "--checkpoint-every") {
-      try {
-        o.checkpoint = example_checkpoint::parse_every(value());
-      } catch (const std::invalid_argument& e) {
-        std::fprintf(stderr, "%s: %s\n", name, e.what());
-        std::exit(2);
-      }
-    }
-    else if (s == "--help" || s == "-h") {
-      std::printf("usage: %s [--out DIR] [--scheme explicit|implicit] [--quiet] [--checkpoint-every N|Ts]\n"
-                  "       [--restart FILE]   (checkpoints: DIR/checkpoint.hfdem, previous kept as .prev)\n", name);
-      std::exit(0);
-    } else {
-      std::fprintf(stderr, "%s: unknown option '%s' (try --help)\n", name, s.c_str());
-      std::exit(2);
-    }
-  }
-  if (o.scheme != "explicit" && o.scheme != "implicit") {
-    std::fprintf(stderr, "%s: --scheme must be explicit or implicit, not '%s'\n", name, o.scheme.c_str());
-    std::exit(2);
+  CLI::App app{std::string(name) + ": SPEC §3 (R2) flow validation against the analytical solution"};
+  app.footer("checkpoints: DIR/checkpoint.hfdem, the previous one kept as .prev\n");
+  app.add_option("--out", o.out, "output directory");
+  app.add_option("--scheme", o.scheme, "flow solver (default implicit)")->check(CLI::IsMember({"explicit", "implicit"}));
+  app.add_flag("--quiet", o.quiet, "no progress lines");
+  app.add_option("--restart", o.restart, "continue from this checkpoint");
+  app.add_option_function<std::string>(
+      "--checkpoint-every",
+      [&](const std::string& v) {
+        try {
+          o.checkpoint = example_checkpoint::parse_every(v);
+        } catch (const std::invalid_argument& e) {
+          throw CLI::ValidationError("--checkpoint-every", e.what());
+        }
+      },
+      "N (flow steps) or Ts (simulated seconds) between checkpoints");
+  if (extra) extra(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);  // prints the usage (--help) or the error
+    std::exit(rc == 0 ? 0 : 2);
   }
   std::filesystem::create_directories(o.out);
   return o;

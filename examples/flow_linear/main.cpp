@@ -21,7 +21,6 @@
 #include <hfdem/flow/explicit_solver.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -30,6 +29,9 @@
 #include <vector>
 
 #include "flow_validation.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
 
 namespace {
 
@@ -52,15 +54,15 @@ const std::vector<double> times = {67, 267, 667, 1467, 3067, 15067};
 struct run_result {
   double k = 0, q = 0, mass_error = 0, wall = 0;
   std::size_t domains = 0, steps = 0;
-  std::vector<io::json_value> profiles;
+  std::vector<json> profiles;
   double worst_rms = 0;
 };
 
 void put_result(io::archive_writer& w, const run_result& r) {
   w.put("run.first.values", std::vector<double>{r.k, r.q, r.mass_error, double(r.domains), double(r.steps), r.worst_rms});
-  io::json_value pr = io::json_value::array();
+  json pr = json::array();
   for (const auto& p : r.profiles) pr.push_back(p);
-  w.put_string("run.first.profiles", io::to_json(pr));
+  w.put_string("run.first.profiles", pr.dump());
 }
 run_result get_result(const io::archive_reader& r) {
   const auto v = r.get<double>("run.first.values");
@@ -72,7 +74,7 @@ run_result get_result(const io::archive_reader& r) {
   rr.domains = std::size_t(v[3]);
   rr.steps = std::size_t(v[4]);
   rr.worst_rms = v[5];
-  const io::json_value pr = io::parse_json(r.get_string("run.first.profiles"));
+  const json pr = json::parse(r.get_string("run.first.profiles"));
   for (std::size_t k = 0; k < pr.size(); ++k) rr.profiles.push_back(pr[k]);
   return rr;
 }
@@ -208,7 +210,7 @@ run_result run(const options& o, double Pi, bool write, std::uint64_t index, con
       io::csv_writer pc(o.out + "/" + name, {"x_D", "P_D_simulated", "P_D_analytical"});
       for (std::size_t m = 0; m < doms.size(); ++m) pc.row(xd[m], sim_pd[m], ana_pd[m]);
     }
-    io::json_value pj = io::json_value::object();
+    json pj = json::object();
     pj["t_s"] = times[k];
     pj["t_D"] = tD;
     pj["rms_error"] = e.rms;
@@ -239,7 +241,7 @@ int main_for(const options& o) {
   }
   if (start == 0) a = run<Solver>(o, 5e6, true, 0, nullptr, !o.restart.empty());
   const run_result b = run<Solver>(o, 8e6, false, 1, &a, start == 1);
-  io::json_value s = io::json_value::object();
+  json s = json::object();
   s["example"] = "flow_linear";
   s["scheme"] = o.scheme;
   s["schedule"] = "flow_only";
@@ -249,10 +251,10 @@ int main_for(const options& o) {
   s["permeability_md_second_run"] = b.k / darcy_md;
   s["steady_flow_rate_m3s_second_run"] = b.q;
   s["permeability_relative_difference"] = std::abs(a.k - b.k) / a.k;
-  io::json_value profiles = io::json_value::array();
+  json profiles = json::array();
   for (const auto& p : a.profiles) profiles.push_back(p);
   s["profiles"] = profiles;
-  io::json_value profiles_b = io::json_value::array();
+  json profiles_b = json::array();
   for (const auto& p : b.profiles) profiles_b.push_back(p);
   s["profiles_second_run"] = profiles_b;
   s["max_rms_error"] = a.worst_rms;
@@ -260,7 +262,7 @@ int main_for(const options& o) {
   s["mass_balance_relative_error"] = std::max(a.mass_error, b.mass_error);
   s["domains"] = double(a.domains);
   s["flow_steps"] = double(a.steps);
-  io::json_value g = io::json_value::object();
+  json g = json::object();
   g["specimen_m"] = side;
   g["disc_radius_m"] = R;
   g["boundary_distance_m"] = L;
@@ -274,7 +276,7 @@ int main_for(const options& o) {
   g["P1_second_run_Pa"] = 8e6;
   s["setup"] = g;
   s["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_json_atomic(o.out + "/summary.json", s);
+  write_json_atomic(o.out + "/summary.json", s);
   profiles_picture(o.out + "/summary.json", o.out + "/profiles.png", "x_D", o.quiet);
   const bool ok = a.worst_rms < 0.02 && b.worst_rms < 0.02 && std::abs(a.k - b.k) / a.k < 0.01 &&
                   std::max(a.mass_error, b.mass_error) < 1e-9;

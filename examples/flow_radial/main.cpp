@@ -24,7 +24,6 @@
 #include <hfdem/flow/explicit_solver.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -34,6 +33,9 @@
 #include <vector>
 
 #include "flow_validation.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
 
 namespace {
 
@@ -187,7 +189,7 @@ int run(const options& o, const extra_options& xo) {
     }
   }
   const an::radial_flow_series series(RDe, 400);
-  io::json_value profiles = io::json_value::array();
+  json profiles = json::array();
   double worst = 0;
   for (std::size_t j = 0; j < times.size(); ++j) {
     const double tD = an::radial_flow_td(k, times[j], phi, mu, 1 / Kf, Rw);  // MODEL.md §10.4
@@ -201,7 +203,7 @@ int run(const options& o, const extra_options& xo) {
     const std::string name = "profile_" + std::to_string(j) + ".csv";
     io::csv_writer pc(o.out + "/" + name, {"R_D", "P_D_simulated", "P_D_analytical"});
     for (std::size_t d = 0; d < doms.size(); ++d) pc.row(rd[d], sp[d], ap[d]);
-    io::json_value pj = io::json_value::object();
+    json pj = json::object();
     pj["t_s"] = times[j];
     pj["t_D"] = tD;
     pj["rms_error"] = e.rms;
@@ -212,7 +214,7 @@ int run(const options& o, const extra_options& xo) {
   write_domains_vtp(o.out + "/domains.vtp", sim, cf);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  io::json_value s = io::json_value::object();
+  json s = json::object();
   s["example"] = "flow_radial";
   s["scheme"] = o.scheme;
   s["schedule"] = "flow_only";
@@ -226,7 +228,7 @@ int run(const options& o, const extra_options& xo) {
   s["domains"] = double(net.num_domains());
   s["held_domains"] = double(held);
   s["flow_steps"] = double(steps);
-  io::json_value g = io::json_value::object();
+  json g = json::object();
   g["disc_radius_m"] = R;
   g["discs"] = double(sim.particles.size());
   g["R_e_m"] = Re;
@@ -244,7 +246,7 @@ int run(const options& o, const extra_options& xo) {
   g["P_i_Pa"] = Pi;
   s["setup"] = g;
   s["wall_time_s"] = wall;
-  io::write_json_atomic(o.out + "/summary.json", s);
+  write_json_atomic(o.out + "/summary.json", s);
   profiles_picture(o.out + "/summary.json", o.out + "/profiles.png", "R_D", o.quiet);
   const bool ok = worst < 0.03 && mass_error < 1e-9;
   if (!o.quiet)
@@ -258,17 +260,12 @@ int run(const options& o, const extra_options& xo) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // the two experiment options are taken out before the common parser sees the rest
   extra_options xo;
-  std::vector<char*> rest = {argv[0]};
-  for (int a = 1; a < argc; ++a) {
-    const std::string s = argv[a];
-    if (s == "--radius" && a + 1 < argc) xo.R = std::atof(argv[++a]);
-    else if (s == "--no-plug") xo.plug = false;
-    else if (s == "--cut" && a + 1 < argc) xo.cut = std::atof(argv[++a]);
-    else rest.push_back(argv[a]);
-  }
-  const options o = parse(int(rest.size()), rest.data(), "flow_radial");
+  const options o = parse(argc, argv, "flow_radial", [&](CLI::App& app) {
+    app.add_option("--radius", xo.R, "disc radius of the square lattice [m]");
+    app.add_flag_callback("--no-plug", [&] { xo.plug = false; }, "leave the wellbore open (no rigid plug disc)");
+    app.add_option("--cut", xo.cut, "keep disc centres with r >= R_w - cut R [-]");
+  });
   try {
     hfdem::require_positive("radius", xo.R);
     if (o.scheme == "explicit") return run<fl::explicit_solver<double>>(o, xo);

@@ -19,7 +19,6 @@
 #include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/experiment/hydraulic_fracture.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 
 #include "hf_options.hpp"
@@ -31,6 +30,11 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "json_output.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
 
 using namespace hfdem;
 namespace ex = hfdem::experiment;
@@ -67,8 +71,8 @@ line_fit least_squares(const std::vector<double>& x, const std::vector<double>& 
   return f;
 }
 
-io::json_value fit_json(const line_fit& f) {
-  io::json_value j = io::json_value::object();
+json fit_json(const line_fit& f) {
+  json j = json::object();
   j["slope"] = f.slope;
   j["intercept_MPa"] = f.intercept;
   j["hf_tensile_strength_MPa"] = f.intercept;
@@ -94,7 +98,7 @@ int main(int argc, char** argv) {
   try {
     fs::create_directories(out);
     const ex::hf_sample mortar = ex::hf_sample_by_name("mortar");
-    io::json_value runs = io::json_value::array();
+    json runs = json::array();
     std::vector<double> xs, ys;
     std::vector<std::vector<double>> xn(notches.size()), yn(notches.size());
     const auto t_all = std::chrono::steady_clock::now();
@@ -123,12 +127,12 @@ int main(int argc, char** argv) {
         const auto ev = hfdem::analysis::find_pressure_events(t, P, hf.pressure_event_settings());
         const double pb = ev.breakdown_pressure, tb = ev.breakdown_time;
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        io::json_value j = io::json_value::object();
+        json j = json::object();
         j["stress_MPa"] = s / 1e6;
         j["notch_deg"] = notches[k];
         j["breakdown_pressure_MPa"] = pb / 1e6;
         j["breakdown_time_s"] = tb;
-        j["stabilised_pressure_MPa"] = ev.stabilised ? io::json_value(ev.stabilised_pressure / 1e6) : io::json_value();
+        j["stabilised_pressure_MPa"] = ev.stabilised ? json(ev.stabilised_pressure / 1e6) : json();
         j["end_time_s"] = t.back();
         j["cracks"] = double(hf.sim().cracks.events.size());
         j["reached_boundary_time_s"] = hf.reached_time();
@@ -144,7 +148,7 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "  stress %.2f MPa, notch %.0f deg: breakdown %.3f MPa at %.4g s, %zu cracks, %.1f s\n",
                        s / 1e6, notches[k], pb / 1e6, tb, hf.sim().cracks.events.size(), wall);
       }
-    io::json_value j = io::json_value::object();
+    json j = json::object();
     j["series"] = std::string("SPEC R3b: mortar, 15 cm, 1 cm wellbore, isotropic stress, open length 4 cm");
     j["resolution"] = shared.resolution;
     j["seed"] = double(shared.seed);
@@ -152,7 +156,7 @@ int main(int argc, char** argv) {
                              : std::string("two notch lines (four wings) per run: a and a + 90 deg (0/90, and 45/135 = +-45)");
     j["runs"] = runs;
     j["fit"] = fit_json(least_squares(xs, ys));  // all runs
-    io::json_value per = io::json_value::object();
+    json per = json::object();
     for (std::size_t k = 0; k < notches.size(); ++k) {
       char key[32];
       std::snprintf(key, sizeof key, "notch_%.0f_deg", notches[k]);
@@ -160,7 +164,7 @@ int main(int argc, char** argv) {
     }
     j["fit_per_notch"] = per;
     j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
-    io::write_json_atomic(out + "/summary.json", j);
+    write_json_atomic(out + "/summary.json", j);
     io::make_picture({(fs::path(out) / "summary.json").string(), "--out", (fs::path(out) / "breakdown_vs_stress.png").string()},
                      {.script = std::string(HFDEM_SOURCE_DIR) + "/tools/hf_isotropic_plot.py", .quiet = quiet});
     const auto f = least_squares(xs, ys);

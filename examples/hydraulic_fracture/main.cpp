@@ -30,7 +30,6 @@
 // (particles.csv, cracks.csv, domains.csv, pressure.csv, specimen.png: cracks red, pressure
 // circles) and the VTK series DIR/vtk/*.pvd.
 #include <CLI/CLI.hpp>
-#include <toml++/toml.h>
 
 #include <hfdem/analysis/breakdown_criteria.hpp>
 #include <hfdem/analysis/fracture_metrics.hpp>
@@ -38,7 +37,6 @@
 #include <hfdem/experiment/hydraulic_fracture.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 #include <hfdem/io/simulation_output.hpp>
 
@@ -53,6 +51,12 @@
 #include <span>
 #include <string>
 #include <vector>
+
+#include "json_output.hpp"
+#include "parameter_toml.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
 
 using namespace hfdem;
 namespace ex = hfdem::experiment;
@@ -162,17 +166,6 @@ frame get_frame(const io::archive_reader& r, const std::string& name) {
   return f;
 }
 
-flow::residual_closure::params read_aperture(const std::string& path) {
-  const auto tbl = toml::parse_file(path);
-  const auto* a = tbl["aperture"].as_table();
-  if (!a) throw invalid_parameter("hfdem: parameter 'aperture' file '" + path + "' has no [aperture] table");
-  flow::residual_closure::params p{};
-  p.residual_aperture = (*a)["residual_aperture"].value_or(0.0);
-  p.half_closure_force = (*a)["half_closure_force"].value_or(0.0);
-  p.tension_multiplier = (*a)["tension_multiplier"].value_or(1.0);
-  p.validate();
-  return p;
-}
 
 }  // namespace
 
@@ -219,8 +212,8 @@ int main(int argc, char** argv) {
     p.ufr_tolerance = ufr;
     p.pressure_step = pstep;
     p.dry_pores = dry;
-    if (!aperture_file.empty()) p.aperture = read_aperture(aperture_file);
-    if (!params_file.empty()) p.micro = ex::material_from(ex::read_toml_subset(params_file));
+    if (!aperture_file.empty()) p.aperture = example_params::read_aperture(aperture_file);
+    if (!params_file.empty()) p.micro = example_params::material_from(example_params::read_parameter_file(params_file));
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
     ex::hydraulic_fracture hf(p);
     fs::create_directories(out);
@@ -353,7 +346,7 @@ int main(int argc, char** argv) {
     const double eta = an::poroelastic_eta(1.0, mat.targets.poisson_ratio.value);
     const double hw = an::hubbert_willis(bp), hfair = an::haimson_fairhurst(bp, eta);
 
-    io::json_value j = io::json_value::object();
+    json j = json::object();
     j["sample"] = sample;
     j["material"] = std::string(mat.name);
     j["resolution"] = rmin > 0 ? std::string("custom") : shared.resolution;
@@ -366,14 +359,14 @@ int main(int argc, char** argv) {
     j["first_wellbore_break_time_s"] = t_first;
     j["breakdown_pressure_MPa"] = ev.breakdown_pressure / 1e6;
     j["breakdown_time_s"] = ev.breakdown_time;
-    j["stabilised_pressure_MPa"] = ev.stabilised ? io::json_value(ev.stabilised_pressure / 1e6) : io::json_value();
-    j["stabilised_window_start_s"] = std::isfinite(ev.plateau_window_start) ? io::json_value(ev.plateau_window_start) : io::json_value();
-    j["stabilised_drift_MPa"] = std::isfinite(ev.plateau_drift) ? io::json_value(ev.plateau_drift / 1e6) : io::json_value();
+    j["stabilised_pressure_MPa"] = ev.stabilised ? json(ev.stabilised_pressure / 1e6) : json();
+    j["stabilised_window_start_s"] = std::isfinite(ev.plateau_window_start) ? json(ev.plateau_window_start) : json();
+    j["stabilised_drift_MPa"] = std::isfinite(ev.plateau_drift) ? json(ev.plateau_drift / 1e6) : json();
     j["stabilised_allowed_drift_MPa"] = p.plateau_drift_tolerance * (ev.breakdown_pressure - P[0]) / 1e6;
     // why the run ended (hydraulic_fracture.hpp, "Stop"), as the experiment's stop rule decided
     const double t_end = t.back(), t_r = hf.reached_time();
     j["stop_reason"] = hf.stop_reason();
-    j["post_reach_time_s"] = t_r >= 0 ? io::json_value(t_end - t_r) : io::json_value();
+    j["post_reach_time_s"] = t_r >= 0 ? json(t_end - t_r) : json();
     j["post_reach_fraction"] = p.post_reach_fraction;
     j["max_post_reach_fraction"] = p.max_post_reach_fraction;
     j["plateau_fraction"] = p.plateau_fraction;
@@ -381,17 +374,17 @@ int main(int argc, char** argv) {
     j["initial_slope_MPa_per_s"] = ev.initial_slope / 1e6;
     j["cracks_tensile"] = double(hf.sim().cracks.count(failure_mode::tension));
     j["cracks_shear"] = double(hf.sim().cracks.count(failure_mode::shear));
-    io::json_value az = io::json_value::object();
+    json az = json::object();
     az["overall"] = an::angle_to_reference(geo.axis) * rad2deg;
-    az["wing0"] = geo.wing[0].cracks ? io::json_value(an::angle_to_reference(geo.wing[0].azimuth) * rad2deg) : io::json_value();
-    az["wing1"] = geo.wing[1].cracks ? io::json_value(an::angle_to_reference(geo.wing[1].azimuth) * rad2deg) : io::json_value();
-    az["wing0_direction"] = geo.wing[0].cracks ? io::json_value(geo.wing[0].azimuth * rad2deg) : io::json_value();
-    az["wing1_direction"] = geo.wing[1].cracks ? io::json_value(geo.wing[1].azimuth * rad2deg) : io::json_value();
+    az["wing0"] = geo.wing[0].cracks ? json(an::angle_to_reference(geo.wing[0].azimuth) * rad2deg) : json();
+    az["wing1"] = geo.wing[1].cracks ? json(an::angle_to_reference(geo.wing[1].azimuth) * rad2deg) : json();
+    az["wing0_direction"] = geo.wing[0].cracks ? json(geo.wing[0].azimuth * rad2deg) : json();
+    az["wing1_direction"] = geo.wing[1].cracks ? json(geo.wing[1].azimuth * rad2deg) : json();
     az["wing0_cracks"] = double(geo.wing[0].cracks);
     az["wing1_cracks"] = double(geo.wing[1].cracks);
     j["fracture_azimuth_deg"] = az;
     j["fluid_lag_mm"] = 0.5 * (lag[0] + lag[1]) * 1e3;
-    j["fluid_lag_wing_mm"] = io::json_value::array({lag[0] * 1e3, lag[1] * 1e3});
+    j["fluid_lag_wing_mm"] = json::array({lag[0] * 1e3, lag[1] * 1e3});
     j["fluid_lag_time_s"] = lag_rec->time;
     j["fracture_length_final_mm"] = length.empty() ? 0.0 : length.back() * 1e3;
     j["reached_boundary"] = hf.reached_time() >= 0;
@@ -404,7 +397,7 @@ int main(int argc, char** argv) {
     j["sigma_H_MPa"] = p.sample.sigma_H / 1e6;
     j["sigma_h_MPa"] = p.sample.sigma_h / 1e6;
     j["notch"] = std::string(ex::notch_name(p.sample.notch));
-    j["notch_angle_deg"] = std::isfinite(hf.notch_angle_deg()) ? io::json_value(hf.notch_angle_deg()) : io::json_value();
+    j["notch_angle_deg"] = std::isfinite(hf.notch_angle_deg()) ? json(hf.notch_angle_deg()) : json();
     j["notch_length_mm"] = hf.notch_length() * 1e3;
     j["notch_contacts"] = double(hf.notch_report().contacts);
     j["particles"] = double(hf.sim().particles.size());
@@ -449,7 +442,7 @@ int main(int argc, char** argv) {
     j["wall_time_build_s"] = t_build;
     j["wall_time_injection_s"] = t_inject;
     j["wall_time_s"] = wall;
-    io::write_json_atomic(out + "/summary.json", j);
+    write_json_atomic(out + "/summary.json", j);
 
     // ---- pressure.csv for the insets, pictures
     {

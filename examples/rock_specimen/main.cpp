@@ -6,7 +6,6 @@
 //   rock_specimen --material mortar --out DIR [--seed N] [--rmin m] [--quiet]
 #include <CLI/CLI.hpp>
 
-#include <hfdem/io/json.hpp>
 #include <hfdem/io/pictures.hpp>
 #include <hfdem/io/progress.hpp>
 #include <hfdem/io/simulation_output.hpp>
@@ -18,6 +17,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include "json_output.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
 
 using namespace hfdem;
 
@@ -58,7 +62,7 @@ int main(int argc, char** argv) {
     const auto st = specimen::wall_stresses(sim, v);
     const auto box = specimen::box_of(sim, v);
 
-    io::json_value j = io::json_value::object();
+    json j = json::object();
     j["material"] = std::string(mat.name);
     j["seed"] = double(seed);
     j["width"] = p.width;
@@ -81,11 +85,11 @@ int main(int argc, char** argv) {
     j["floaters_removed"] = double(rep.floaters_removed);
     j["floater_fraction"] = double(rep.floaters) / double(sim.particles.size());
     j["cracks_during_confinement"] = double(sim.cracks.events.size());
-    auto ws0 = io::json_value::array();
+    auto ws0 = json::array();
     for (double s : st0) ws0.push_back(s / 1e6);
     j["wall_stress_sigma0_MPa"] = ws0;
     j["sigma0_MPa"] = p.sigma0 / 1e6;
-    auto ws = io::json_value::array();
+    auto ws = json::array();
     for (double s : st) ws.push_back(s / 1e6);
     j["wall_stress_MPa"] = ws;
     j["confinement_MPa"] = confinement / 1e6;
@@ -94,7 +98,7 @@ int main(int argc, char** argv) {
     j["cycles_confinement"] = double(conf.cycles);
     j["wall_time_genesis_s"] = t_genesis;
     j["wall_time_s"] = wall_time;
-    io::write_json_atomic(out + "/summary.json", j);
+    write_json_atomic(out + "/summary.json", j);
     io::particles_polydata(sim).write(out + "/specimen.vtp");  // the same layer as the series' particles
     io::vtk_series series(out);  // particles, contacts/bonds and walls, one .pvd per layer
     series.write(sim, 0.0);

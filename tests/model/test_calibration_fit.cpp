@@ -12,6 +12,8 @@
 #include <hfdem/experiment/calibration_fit.hpp>
 #include <hfdem/io/csv.hpp>
 
+#include "parameter_toml.hpp"  // examples/common: the examples' TOML parameter files
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +23,7 @@
 
 using namespace hfdem;
 using namespace hfdem::experiment;
+using namespace example_params;
 
 namespace {
 
@@ -201,7 +204,7 @@ TEST_CASE("calibration fit: fit_iterations.csv has one row per evaluation and fi
 
   const std::string toml = material_toml(r.fitted, "fit test\nsecond line");
   CHECK(toml.find("# fit test\n# second line\n") != std::string::npos);
-  const auto back = material_from(parse_toml_subset(toml, "fitted.toml"));
+  const auto back = material_from(parse_parameter_file(toml, "fitted.toml"));
   CHECK(back.name == "mortar");
   for (auto [a, b] : {std::pair{back.emod, r.fitted.emod}, {back.pb_emod, r.fitted.pb_emod},
                       {back.kratio, r.fitted.kratio}, {back.pb_kratio, r.fitted.pb_kratio},
@@ -551,17 +554,17 @@ TEST_CASE("parameter file: micro_fields names every micro-parameter once, read a
     // setting this key alone changes this member alone
     const std::string one = "material = \"mortar\"\n[micro]\n" + std::string(refs[k].name) + " = " +
                             hfdem::detail::format_value(refs[k].value) + "\n";
-    const mat m = material_from(parse_toml_subset(one));
+    const mat m = material_from(parse_parameter_file(one));
     for (std::size_t j = 0; j < std::size(refs); ++j)
       CHECK(refs[j].get(m) == (j == k ? refs[k].value : refs[j].get(base)));
     CHECK(m.*(micro_fields[k].member) == refs[k].value);  // the table's member is that member
     // a negative value is refused naming the key; zero too where > 0 is required
     const std::string key = "micro." + std::string(refs[k].name);
     const std::string neg = "material = \"mortar\"\n[micro]\n" + std::string(refs[k].name) + " = -1\n";
-    CHECK(message_of([&] { (void)material_from(parse_toml_subset(neg)); }).find(key) != std::string::npos);
+    CHECK(message_of([&] { (void)material_from(parse_parameter_file(neg)); }).find(key) != std::string::npos);
     if (refs[k].positive) {
       const std::string zero = "material = \"mortar\"\n[micro]\n" + std::string(refs[k].name) + " = 0\n";
-      CHECK(message_of([&] { (void)material_from(parse_toml_subset(zero)); }).find(key) != std::string::npos);
+      CHECK(message_of([&] { (void)material_from(parse_parameter_file(zero)); }).find(key) != std::string::npos);
     }
   }
   // material_toml writes the 13 lines in that order, each once

@@ -14,6 +14,8 @@
 #include <hfdem/experiment/uniaxial_test.hpp>
 #include <hfdem/specimen/genesis.hpp>
 
+#include "parameter_toml.hpp"  // examples/common: the examples' TOML parameter files
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -25,6 +27,7 @@
 
 using namespace hfdem;
 using namespace hfdem::experiment;
+using namespace example_params;
 
 namespace {
 
@@ -459,7 +462,7 @@ TEST_CASE("experiment: target files — good one read, bad ones give clear error
   const std::string good =
       "# mortar targets\nmaterial = \"mortar\"\n[targets]\nE_GPa = 27.7\nnu = 0.2\nUCS_MPa = 79.5\n"
       "cohesion_MPa = 17.4  # MPa\nfriction_deg = 44.3\nbrazilian_MPa = 3.5\n";
-  const auto t = targets_from(parse_toml_subset(good, "good.toml"));
+  const auto t = targets_from(parse_parameter_file(good, "good.toml"));
   CHECK(t.material == "mortar");
   CHECK(t.young == doctest::Approx(27.7e9));
   CHECK(t.poisson == doctest::Approx(0.2));
@@ -470,7 +473,7 @@ TEST_CASE("experiment: target files — good one read, bad ones give clear error
   CHECK(std::isnan(t.tensile));
 
   auto err = [](const std::string& text) {
-    return message_of([&] { (void)targets_from(parse_toml_subset(text, "bad.toml")); });
+    return message_of([&] { (void)targets_from(parse_parameter_file(text, "bad.toml")); });
   };
   // missing key
   const std::string missing = err("material = \"mortar\"\n[targets]\nE_GPa = 27.7\nnu = 0.2\nUCS_MPa = 79.5\n"
@@ -496,13 +499,13 @@ TEST_CASE("experiment: material files round-trip and reject unknown keys") {
   auto m = specimen::material_by_name("sandstone1");
   m.pb_coh = 33e6;
   m.emod = 12.5e9;
-  const auto back = material_from(parse_toml_subset(material_toml(m), "fitted.toml"));
+  const auto back = material_from(parse_parameter_file(material_toml(m), "fitted.toml"));
   CHECK(back.name == "sandstone1");
   CHECK(back.pb_coh == doctest::Approx(33e6));
   CHECK(back.emod == doctest::Approx(12.5e9));
   CHECK(back.pb_fa == doctest::Approx(80));
-  CHECK(message_of([] { (void)material_from(parse_toml_subset("material = \"mortar\"\n[micro]\npb_emd = 1e9\n")); })
+  CHECK(message_of([] { (void)material_from(parse_parameter_file("material = \"mortar\"\n[micro]\npb_emd = 1e9\n")); })
             .find("micro.pb_emd") != std::string::npos);
-  CHECK(message_of([] { (void)material_from(parse_toml_subset("material = \"mortar\"\n[micro]\nemod = -1e9\n")); })
+  CHECK(message_of([] { (void)material_from(parse_parameter_file("material = \"mortar\"\n[micro]\nemod = -1e9\n")); })
             .find("micro.emod") != std::string::npos);
 }

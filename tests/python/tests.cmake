@@ -4,7 +4,9 @@
 # subcommand of tools/hfdem_plots.py is run headless (skipped when matplotlib is missing).
 if(HFDEM_PYTHON)
   add_executable(io_vtk_sample_writer ${CMAKE_CURRENT_LIST_DIR}/vtk_sample_writer.cpp)
-  target_link_libraries(io_vtk_sample_writer PRIVATE hfdem_dev)
+  find_package(nlohmann_json 3.10 REQUIRED)  # the examples' JSON files (examples/common/json_output.hpp)
+  target_link_libraries(io_vtk_sample_writer PRIVATE hfdem_dev nlohmann_json::nlohmann_json)
+  target_include_directories(io_vtk_sample_writer PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
   add_test(NAME "io: vtp pvd csv json read back in python"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_vtp.py $<TARGET_FILE:io_vtk_sample_writer>)
   add_test(NAME "io: hfdem_plots subcommands make PNGs of the promised size"

@@ -4,7 +4,6 @@
 // Usage: io_vtk_sample_writer OUTDIR
 #include <hfdem/core/scalar.hpp>
 #include <hfdem/io/csv.hpp>
-#include <hfdem/io/json.hpp>
 #include <hfdem/io/pvd.hpp>
 #include <hfdem/io/vtk.hpp>
 
@@ -13,6 +12,11 @@
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "json_output.hpp"
+
+using example_json::json;
+using example_json::write_json_atomic;
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -69,11 +73,11 @@ int main(int argc, char** argv) {
     hfdem::io::csv_writer w(dir + "/history.csv", {"time_s", "wellbore_pressure_MPa"});
     for (int i = 0; i < 10; ++i) w.row(0.1 * i, 1.0 / (i + 1));
   }
-  hfdem::io::json_value s;
+  json s;
   s["label"] = "sample \"run\"\n";
   s["breakdown_pressure_MPa"] = 1.0 / 3.0;
   s["nan_value"] = std::numeric_limits<double>::quiet_NaN();
-  s["seeds"] = hfdem::io::json_value::array_of(std::vector<int>{1, 2, 3});
-  hfdem::io::write_json_atomic(dir + "/summary.json", s);
+  s["seeds"] = json(std::vector<int>{1, 2, 3});
+  write_json_atomic(dir + "/summary.json", s);
   return 0;
 }

@@ -6,6 +6,7 @@
 #pragma once
 #include <hfdem/core/scalar.hpp>
 
+#include <cmath>
 #include <cstdint>
 
 namespace hfdem {

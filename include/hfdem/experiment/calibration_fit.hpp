@@ -37,6 +37,9 @@
 #include <hfdem/io/csv.hpp>
 #include <hfdem/specimen/materials.hpp>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -44,6 +47,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -313,29 +317,17 @@ struct simulation_evaluator {
 
 namespace detail {
 
-/// Solves the n x n system A x = b (Gaussian elimination with partial pivoting); false if singular.
-inline bool solve_dense(std::vector<double> a, std::vector<double> b, std::size_t n, std::vector<double>& x) {
-  for (std::size_t c = 0; c < n; ++c) {
-    std::size_t piv = c;
-    for (std::size_t r = c + 1; r < n; ++r)
-      if (std::abs(a[r * n + c]) > std::abs(a[piv * n + c])) piv = r;
-    if (!(std::abs(a[piv * n + c]) > 1e-300)) return false;
-    if (piv != c) {
-      for (std::size_t k = 0; k < n; ++k) std::swap(a[c * n + k], a[piv * n + k]);
-      std::swap(b[c], b[piv]);
-    }
-    for (std::size_t r = c + 1; r < n; ++r) {
-      const double f = a[r * n + c] / a[c * n + c];
-      for (std::size_t k = c; k < n; ++k) a[r * n + k] -= f * a[c * n + k];
-      b[r] -= f * b[c];
-    }
-  }
-  x.assign(n, 0.0);
-  for (std::size_t c = n; c-- > 0;) {
-    double s = b[c];
-    for (std::size_t k = c + 1; k < n; ++k) s -= a[c * n + k] * x[k];
-    x[c] = s / a[c * n + c];
-  }
+/// Solves the n x n system A x = b (A row-major, symmetric positive semi-definite plus a
+/// positive diagonal: the normal equations of the local model and of the damped Gauss-Newton
+/// step) with Eigen's LDLT (Cholesky with symmetric pivoting); false if A is singular.
+inline bool solve_symmetric(const std::vector<double>& a, const std::vector<double>& b, std::size_t n,
+                            std::vector<double>& x) {
+  using matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::LDLT<matrix> ldlt(Eigen::Map<const matrix>(a.data(), Eigen::Index(n), Eigen::Index(n)));
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().cwiseAbs().minCoeff() > 1e-300)) return false;
+  x.resize(n);
+  Eigen::Map<Eigen::VectorXd>(x.data(), Eigen::Index(n)) =
+      ldlt.solve(Eigen::Map<const Eigen::VectorXd>(b.data(), Eigen::Index(n)));
   return true;
 }
 
@@ -717,7 +709,7 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
     for (std::size_t k : fitted) {
       std::vector<double> bvec(n), sol;
       for (std::size_t a = 0; a < n; ++a) bvec[a] = rhs[k][a] + lambda * J[a][k];
-      if (detail::solve_dense(A, bvec, n, sol))
+      if (detail::solve_symmetric(A, bvec, n, sol))
         for (std::size_t a = 0; a < n; ++a) J[a][k] = sol[a];
     }
     return J;
@@ -742,7 +734,7 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
       for (int it = 0; it < 60; ++it, mu *= 3) {
         auto Hm = H;
         for (std::size_t a = 0; a < n; ++a) Hm[a * n + a] += mu;
-        if (!detail::solve_dense(Hm, g, n, d)) continue;
+        if (!detail::solve_symmetric(Hm, g, n, d)) continue;
         double mx = 0;
         for (double v : d) mx = std::max(mx, std::abs(v));
         if (mx <= radius) break;
