@@ -247,7 +247,7 @@ inline std::string material_toml(const hfdem::specimen::material& m, std::string
     os << "# " << comment.substr(pos, eol - pos) << "\n";
     pos = eol + 1;
   }
-  os << "material = " << toml::value<std::string>(std::string(m.name)) << "\n\n[micro]\n";
+  os << "material = \"" << m.name << "\"\n\n[micro]\n";  // material names are plain identifiers
   for (const auto& f : hfdem::experiment::micro_fields)
     os << f.name << " = " << hfdem::detail::format_value(m.*(f.member)) << "\n";
   return os.str();
