@@ -2,7 +2,8 @@
 // lap_shear: the simulated aluminium lap-shear test that calibrates the natural-fracture
 // fillings (SPEC.md §5, MODEL.md §4.4, lab/lap_shear.hpp; docs/lap_shear.md).
 //   lap_shear --filling brown_glue|black_glue|cement|white_glue [--out DIR] [--seed N]
-//             [--seeds n] [--rate r] [--rate-check] [--fillings-dir D] [--quiet]
+//             [--seeds n] [--rate r] [--rate-check] [--fillings-dir D] [--quiet] [--overwrite]
+// Exit status and the protected --out folder: docs/failure.md.
 //   lap_shear --filling NAME --fit [--save] [--ten-ratio x] [--out DIR] [--seed N] ...
 // Without --fit: runs the test with the filling's fitted file (D/NAME.toml, default
 // examples/lap_shear/fillings) on the packing seeds N, N + 1, ... (--seeds n, default 5) and
@@ -26,7 +27,10 @@
 #include <hfdem/lab/lap_shear.hpp>
 #include <hfdem/lab/lap_shear_fit.hpp>
 
+#include "cli_checks.hpp"
+#include "exit_codes.hpp"
 #include "filling_file.hpp"
+#include "output_folder.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -78,14 +82,14 @@ nlohmann::json test_json(const lab::lap_shear_result& r) {
 int main(int argc, char** argv) {
   CLI::App app{"Simulated lap-shear test of a natural-fracture filling (SPEC.md §5, docs/lap_shear.md)"};
   std::string filling_name, out = "lap_shear_out", fillings_dir = examples::default_fillings_dir().string();
-  bool fit = false, save = false, rate_check = false, quiet = false;
+  bool fit = false, save = false, rate_check = false, quiet = false, overwrite = false;
   lab::lap_shear_params p;
   double ten_ratio = 1;
   app.add_option("--filling", filling_name, "brown_glue, black_glue, cement or white_glue")->required();
   app.add_option("--out", out, "output directory (default lap_shear_out)");
-  app.add_option("--seed", p.seed, "first packing seed (default 1)");
+  app.add_option("--seed", p.seed, "first packing seed (default 1)")->transform(example_cli::whole());
   unsigned seeds = 5;
-  app.add_option("--seeds", seeds, "packing seeds seed, seed + 1, ... averaged (default 5)");
+  app.add_option("--seeds", seeds, "packing seeds seed, seed + 1, ... averaged (default 5)")->transform(example_cli::whole(1, 1000));
   app.add_option("--rate", p.rate, "grip separation per cycle / (sj_coh / sj_ks) (default 1e-4)");
   app.add_flag("--rate-check", rate_check, "also run at half the rate and report the change of tau");
   app.add_option("--fillings-dir", fillings_dir, "directory of the fitted NAME.toml files");
@@ -93,15 +97,16 @@ int main(int argc, char** argv) {
   app.add_flag("--save", save, "--fit: also write the fitted file into --fillings-dir");
   app.add_option("--ten-ratio", ten_ratio, "--fit: sj_ten / sj_coh (default 1)");
   app.add_flag("--quiet,-q", quiet, "no progress output");
-  CLI11_PARSE(app, argc, argv);
+  app.add_flag("--overwrite", overwrite, "clear the outputs of an earlier run in --out first");
+  if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
 
-  try {
+  return example_exit::run_main("lap_shear", [&]() -> int {
     const auto t_start = std::chrono::steady_clock::now();
     const auto& row = lab::filling_by_name(filling_name);
     p.validate();
     if (save && !fit) throw invalid_parameter("hfdem: parameter '--save' needs --fit");
     if (seeds < 1) throw_invalid("--seeds", seeds, "[1, inf)");
-    fs::create_directories(out);
+    const example_output::output_folder folder(out, "lap_shear", {.overwrite = overwrite});
 
     // The joint: the fitted file's, or the start of a fit (MODEL.md §4.4 stiffness of the
     // mortar matrix at this resolution, interface friction, sj_coh = tau_0 as a placeholder).
@@ -230,7 +235,7 @@ int main(int argc, char** argv) {
                          {"relative_change", (tau2 - tau) / tau}};
     }
     j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    io::write_file_atomic((fs::path(out) / "summary.json").string(), j.dump(2) + "\n");
+    io::write_file_atomic(folder.draft_summary(), j.dump(2) + "\n");  // summary.json at the end (commit_summary)
 
     if (fit) {
       lab::filling f{.name = filling_name, .joint = joint, .target = row.target, .shear_strength = tau,
@@ -245,7 +250,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> args = csvs;  // the CSVs first: --labels takes every word after it
     args.push_back("--labels");
     args.insert(args.end(), labels.begin(), labels.end());
-    args.insert(args.end(), {"--summary", (fs::path(out) / "summary.json").string(), "--out",
+    args.insert(args.end(), {"--summary", folder.draft_summary(), "--out",
                              (fs::path(out) / "force_displacement.png").string()});
     io::make_picture(args,
                      {.script = std::string(HFDEM_SOURCE_DIR) + "/tools/lap_shear_plot.py", .quiet = quiet});
@@ -253,10 +258,8 @@ int main(int argc, char** argv) {
     std::printf("%s: mean tau over %u seeds = %.4f +- %.4f MPa (target %.4g MPa, error %+.2f %%), sj_coh %.6g MPa, sj_ten %.6g MPa%s\n",
                 filling_name.c_str(), seeds, tau / 1e6, sd / 1e6, row.target / 1e6, 100 * err, joint.sj_coh / 1e6,
                 joint.sj_ten / 1e6, fit ? (fitted->accepted ? "; fit accepted" : "; fit NOT accepted") : "");
-    if (fit && !fitted->accepted) return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "lap_shear: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    folder.commit_summary();
+    // a fit that misses its tolerance is a run that did not reach its goal (docs/failure.md)
+    return fit && !fitted->accepted ? int(example_exit::simulation_failed) : int(example_exit::done);
+  });
 }

@@ -91,6 +91,12 @@ BAD = {
         (["--cut", "nan"], "--cut"),
         (["--scheme", "nosuch"], "--scheme"),
     ],
+    "lap_shear": [
+        (["--filling", "cement", "--seed", "-1"], "--seed"),
+        (["--filling", "cement", "--seeds", "0"], "--seeds"),
+        (["--filling", "cement", "--seeds", "abc"], "--seeds"),
+        (["--filling", "cement", "--no-such-flag"], "--no-such-flag"),
+    ],
 }
 
 # valid arguments that reach the output folder at once (the lock and emptiness checks)
@@ -102,6 +108,7 @@ VALID = {
     "calibrate_permeability": [],
     "flow_linear": ["--quiet"],
     "flow_radial": ["--quiet"],
+    "lap_shear": ["--quiet", "--filling", "cement"],
 }
 
 failures = []
