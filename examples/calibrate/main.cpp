@@ -187,10 +187,10 @@ int main(int argc, char** argv) {
 
   try {
     specimen::material mat = params_file.empty() ? specimen::material_by_name(material)
-                                                 : example_params::material_from(example_params::read_parameter_file(params_file));
+                                                 : example_params::material_from(example_params::read_parameter_file(params_file, "--params"));
     experiment::calibration_targets targets = experiment::targets_of(mat);
     if (!target_file.empty()) {
-      targets = example_params::targets_from(example_params::read_parameter_file(target_file));
+      targets = example_params::targets_from(example_params::read_parameter_file(target_file, "--target-file"));
       // the target file names the base rock: it is the start unless --params or --material say otherwise
       if (fit && params_file.empty() && !material_given) mat = specimen::material_by_name(targets.material);
     }

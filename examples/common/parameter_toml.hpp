@@ -173,10 +173,11 @@ inline parameter_file parse_parameter_file(std::string_view text, std::string so
   return f;
 }
 
-/// Reads and parses a file (invalid_parameter if it cannot be read).
-inline parameter_file read_parameter_file(const std::string& path) {
+/// Reads and parses a file (invalid_parameter naming `flag`, the option that gave the path, if
+/// it cannot be read).
+inline parameter_file read_parameter_file(const std::string& path, std::string_view flag = "file") {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw invalid_parameter("hfdem: parameter 'file' = '" + path + "' cannot be read");
+  if (!in) throw invalid_parameter("hfdem: parameter '" + std::string(flag) + "' = '" + path + "' cannot be read");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_parameter_file(ss.str(), path);
@@ -294,8 +295,9 @@ inline hfdem::flow::residual_closure::params aperture_from(const parameter_file&
   d.located("aperture", [&] { p.validate(); });
   return p;
 }
-inline hfdem::flow::residual_closure::params read_aperture(const std::string& path) {
-  return aperture_from(read_parameter_file(path));
+inline hfdem::flow::residual_closure::params read_aperture(const std::string& path,
+                                                          std::string_view flag = "--aperture") {
+  return aperture_from(read_parameter_file(path, flag));
 }
 
 }  // namespace example_params

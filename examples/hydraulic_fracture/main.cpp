@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
     p.pressure_step = pstep;
     p.dry_pores = dry;
     if (!aperture_file.empty()) p.aperture = example_params::read_aperture(aperture_file);
-    if (!params_file.empty()) p.micro = example_params::material_from(example_params::read_parameter_file(params_file));
+    if (!params_file.empty()) p.micro = example_params::material_from(example_params::read_parameter_file(params_file, "--params"));
     example_hf::apply_model_preset(shared, p);  // --model study refuses contradicting settings
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
     // every value checked, naming its flag, before anything is built or written
