@@ -147,8 +147,8 @@ TEST_CASE("hydraulic_fracture: initiation precedes breakdown; injected + void = 
   CHECK(o.wellbore_balance < 1e-6);
   CHECK(o.ledger_balance < 1e-6);
   CHECK(o.void_non_negative);      // a void is a volume deficit, never negative
-  // (With the undrained split, the default since session 3, this small rig's wellbore no longer
-  // cavitates after breakdown, so the void is 0 here; the void term is still in the balance.)
+  // (With the undrained split, the default, this small rig's wellbore does not cavitate after
+  // breakdown, so the void is 0 here; the void term is still in the balance.)
   CHECK(o.storage > 0);   // both terms are really there
   CHECK(o.outflow > 0);
   // the stop the experiment reports agrees with its record (hydraulic_fracture.hpp, "Stop")

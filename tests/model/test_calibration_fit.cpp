@@ -214,8 +214,8 @@ TEST_CASE("calibration fit: fit_iterations.csv has one row per evaluation and fi
 }
 
 TEST_CASE("calibration fit: the confirmation keeps the tests it was given, a fitted strength adds its test, and the result reports the settings run") {
-  // Regression of session 7: the confirmation took the search's tension flag, so a confirmation
-  // with tension but no tensile target ran without it while the example reported it.
+  // Regression: a confirmation that took the search's tension flag would run a confirmation
+  // with tension but no tensile target without it while the example reported it.
   for (const bool tensile_target : {false, true}) {
     CAPTURE(tensile_target);
     fit_params p;

@@ -80,8 +80,8 @@ uniaxial_result ucs_of(std::uint64_t seed, double rate) {
 /// Regression record of seed 1 at half size, UCS at 3e-7 per cycle (Release build, x86-64).
 /// Bond failure is chaotic: a change of floating-point rounding (compiler flags, FMA) moves
 /// the peak by up to about 3 %, so UCS is checked to 6 %; E (pre-failure, smooth) to 2 %.
-/// Recorded with floater elimination on (genesis default since session 2: 2 843 bonds; before,
-/// without it, 2 632 bonds gave 66.0 MPa and 22.1 GPa).
+/// Recorded with floater elimination on (the genesis default: 2 843 bonds; without it 2 632
+/// bonds give 66.0 MPa and 22.1 GPa).
 constexpr double recorded_ucs = 85.1e6;      // [Pa]
 constexpr double recorded_young = 24.8e9;    // [Pa], plane stress, 20-60 % window
 

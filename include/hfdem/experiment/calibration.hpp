@@ -85,7 +85,7 @@ struct calibration_params {
   /// Peak-strain scaling of the biaxial tests [cycles] >= 0 (loading_params::cycles_to_peak):
   /// after the first crack the platens load at biaxial_rate x (expected peak strain / (N x
   /// biaxial_rate)), clamped to [1, loading.max_rate_factor]; 0: loading.cycles_to_peak (off by
-  /// default). 15 000 (session 10, docs/calibration.md "Biaxial peak-strain scaling"): the
+  /// default). 15 000 (docs/calibration.md "Biaxial peak-strain scaling"): the
   /// biaxial tests are 70-87 % of the suite's cycles, and a rock that peaks at large strains
   /// (sandstone 1 with particle friction: 2-4 %) loads 2.7-5 x faster. Measured cost on the
   /// accepted sandstone 1 fit (SPEC size, 5 seeds): confined peaks +5 ... +8 %, c +3.9 %, phi

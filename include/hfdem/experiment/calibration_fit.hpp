@@ -120,7 +120,8 @@ struct fit_free {
   bool fric = true;
   bool pb_ten = true;           ///< only when a tensile or Brazilian target is fitted, or with pb_ten_always
   /// pb_ten free without a tensile/Brazilian target too: a finite bond tensile strength lowers
-  /// phi and straightens the Mohr-Coulomb envelope (sandstone 1, docs/calibration.md session 7).
+  /// phi and straightens the Mohr-Coulomb envelope (sandstone 1, docs/calibration.md "Sandstone 1:
+  /// why rolling resistance").
   bool pb_ten_always = false;
   /// Rolling resistance rr_fric searched too (docs/rolling_resistance.md); off by default, since
   /// the SPEC rocks' PFC2D models have none.
@@ -421,8 +422,8 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool p
       at(P::tensile) = at(P::brazilian) = -0.7;
       break;
     case micro_parameter::fric:
-      // measured (sandstone 1, fric 0.03 -> 0.5 -> 1.0, docs/calibration.md "particle friction
-      // as the lever"), mean slope over fric 0..1: UCS rises much more than c (c/UCS falls),
+      // measured (sandstone 1, fric 0.03 -> 0.5 -> 1.0, docs/calibration.md "Automatic
+      // calibration"), mean slope over fric 0..1: UCS rises much more than c (c/UCS falls),
       // phi and E rise, nu falls (sliding contacts carry shear)
       at(P::young) = 0.14;
       at(P::poisson) = -0.10;
@@ -433,8 +434,9 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool p
     case micro_parameter::pb_ten:
       if (pb_ten_always) {  // fit_free::pb_ten_always: pb_ten searched to shape the envelope
         // UCS, c, phi: measured where tensile breaks shape the envelope (sandstone 1, pb_rmul
-        // 1.3, pb_ten 25 -> 40 -> 1000 MPa, docs/calibration.md session 7), the mean of the two
-        // slopes; tensile: assumed (not measured), below the shear cap T follows pb_ten
+        // 1.3, pb_ten 25 -> 40 -> 1000 MPa, docs/calibration.md "Automatic calibration"), the
+        // mean of the two slopes; tensile: assumed (not measured), below the shear cap T follows
+        // pb_ten
         at(P::ucs) = 0.35;
         at(P::cohesion) = 0.25;
         at(P::friction_angle) = 0.12;
@@ -446,7 +448,7 @@ inline fit_vector prior_column(micro_parameter w, bool tie_e, bool tie_k, bool p
       break;
     case micro_parameter::rr_fric:
       // measured (sandstone 1, half size, rr_fric 0 -> 0.3 at two points, docs/calibration.md
-      // "Sandstone 1, session 9"), the mean of the two slopes per unit rr_fric
+      // "Automatic calibration"), the mean of the two slopes per unit rr_fric
       at(P::ucs) = 0.3;
       at(P::cohesion) = 0.37;
       at(P::friction_angle) = 0.12;
@@ -525,8 +527,8 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
   }
   const bool strength_t = out.fitted_property[std::size_t(fit_property::tensile)];
   const bool strength_b = out.fitted_property[std::size_t(fit_property::brazilian)];
-  // A fitted strength needs its test in both; a test the caller asked for stays in (before
-  // session 7 the confirmation took the search's flag and dropped e.g. --tests tension).
+  // A fitted strength needs its test in both; a test the caller asked for stays in (the
+  // confirmation does not take the search's flags, which would drop e.g. --tests tension).
   calibration_params search = expecting(p.search, p.targets), confirm = expecting(p.confirm, p.targets);
   search.tension = search.tension || strength_t;
   confirm.tension = confirm.tension || strength_t;
