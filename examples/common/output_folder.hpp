@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// \file The output folder of an example run (`--out`), protected (docs/failure.md "Outputs"):
+/// \file The output folder of an example run (`--out`), protected (docs/failure.md "Protected outputs"):
 /// - a lock: `DIR/.hfdem.lock` held with flock(2) for the life of the run, so two runs cannot
 ///   write one folder; the second gets an io_error naming the lock and the holder's pid (exit
 ///   status 4). The kernel drops the lock when a process dies, even by SIGKILL; a lock file
