@@ -12,7 +12,7 @@
 // Notches: SPEC R3b asks for two pairs (0°/90° and ±45°). A notch set a runs with two notch
 // lines through the wellbore (four wings): a and a + 90° (hf_params::extra_notch_angles_deg),
 // i.e. 0° and 90°, and 45° and 135° (= -45°). --single-notch runs one line (two wings) at a
-// only, as before. Open wellbore length: 4 cm (as the R3 mortar;
+// only. Open wellbore length: 4 cm (as the R3 mortar;
 // R3b gives none). Writes DIR/summary.json, DIR/run_<stress>MPa_<notch>deg.csv (pressure-time)
 // and DIR/breakdown_vs_stress.png (tools/hf_isotropic_plot.py).
 #include <CLI/CLI.hpp>

@@ -99,7 +99,7 @@ TEST_CASE("hf_params: the pressure-force form is a setting, named exact / thesis
   const std::string exact = ex::hydraulic_fracture(p).params_text();
   p.pressure_force = fl::pressure_force_form::thesis;
   const std::string thesis = ex::hydraulic_fracture(p).params_text();
-  CHECK(exact.find("pressure_force_form") == std::string::npos);  // the exact form's text as before
+  CHECK(exact.find("pressure_force_form") == std::string::npos);  // the default form adds no key
   CHECK(thesis.find("pressure_force_form=thesis") != std::string::npos);
 }
 

@@ -169,9 +169,8 @@ TEST_CASE("hydraulic_fracture: initiation precedes breakdown; injected + void = 
 // within 15 deg". Azimuths as analysis::fracture_wings measures them (principal direction of
 // the crack positions about the wellbore centre, overall and per wing), all cracks of the run.
 // Measured with this code (angles to sigma_H [deg], axis / wing 0 / wing 1; "fail" = some
-// |angle| >= 15). The survey was made with the drained split (undrained_split = false, the
-// behaviour before the undrained split became the default); the rows marked (u) were repeated
-// with the undrained split and tell the same.
+// |angle| >= 15). The survey was made with the drained split (undrained_split = false); the
+// rows marked (u) were repeated with the undrained split (the default) and tell the same.
 //  * small_case (3 cm, R_min 0.6 mm, ~360 discs, ~25 across; sigma_H = 8, sigma_h = 2 MPa):
 //    seed 1 9.0 / 21.9 / -7.2, seed 2 -4.2 / -14.1 / 1.0; of seeds 1-8 only seed 2 passes;
 //    seeds 3 (-56, 105 cracks) and 7 (-41, 242 cracks) break up the lower half of the specimen
