@@ -52,6 +52,8 @@
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
 #include "hf_options.hpp"
+#include "hf_scenario.hpp"
+#include "nf_output.hpp"
 #include "output_folder.hpp"
 
 #include <algorithm>
@@ -112,7 +114,7 @@ frame capture(const ex::hydraulic_fracture& hf) {
 }
 
 void write_frame(const frame& f, const ex::hydraulic_fracture& hf, const fs::path& dir, const std::string& title,
-                 double pmax_mpa, double tmax, bool quiet) {
+                 double pmax_mpa, double tmax, bool quiet, const example_nf::nf_run& nf) {
   fs::create_directories(dir);
   {
     io::csv_writer w((dir / "particles.csv").string(), {"x_m", "y_m", "radius_m"});
@@ -141,12 +143,14 @@ void write_frame(const frame& f, const ex::hydraulic_fracture& hf, const fs::pat
     io::csv_writer w((dir / "joints.csv").string(), {"x1_m", "y1_m", "x2_m", "y2_m"});
     const auto& s = hf.sim();
     for (std::size_t c = 0; c < s.joints.size(); ++c) {
+      if (nf.on() && s.joint_set_of[c] >= nf.first_set) continue;  // natural fractures: whole traces below
       const auto [i, j] = s.joints.pair[c];
       const auto k = s.pair_kinematics(i, j, 0);
       const auto& nj = s.joint_sets[s.joint_set_of[c]].joint_normal;
       const double tx = -nj[1], ty = nj[0], h = std::min(s.particles.radius[i], s.particles.radius[j]);
       w.row(k.point[0] - tx * h, k.point[1] - ty * h, k.point[0] + tx * h, k.point[1] + ty * h);
     }
+    for (const auto& t : nf.traces) w.row(t.a.x(), t.a.y(), t.b.x(), t.b.y());
   }
   char pm[32], tm[32];
   std::snprintf(pm, sizeof pm, "%.4g", pmax_mpa);
@@ -183,7 +187,7 @@ frame get_frame(const io::archive_reader& r, const std::string& name) {
 
 int main(int argc, char** argv) {
   CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
-  std::string sample = "mortar", out, aperture_file, params_file, every, restart;
+  std::string sample = "mortar", out, aperture_file, params_file, every, restart, scenario_file;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   double c_inj = 0;
   std::uint64_t mech = 20, vtk_every = 25, stop_after = 0;
@@ -193,6 +197,9 @@ int main(int argc, char** argv) {
   example_hf::hf_options shared;  // options shared with hf_isotropic (common/hf_options.hpp)
   app.add_option("--sample", sample, "sandstone1.1, sandstone1.2, sandstone2.5, sandstone2.7, mortar");
   app.add_option("--out", out, "output directory")->required();
+  app.add_option("--scenario", scenario_file,
+                 "scenario TOML (examples/scenarios; docs/natural_fractures.md): specimen, stresses, natural "
+                 "fractures; a flag given overrides the scenario's value");
   app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
   app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
   app.add_option("--params", params_file, "micro-parameters (material.toml, e.g. calibrate --fit's fitted.toml; default: SPEC §2 row)");
@@ -219,7 +226,17 @@ int main(int argc, char** argv) {
   if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   try {
     const auto t0 = std::chrono::steady_clock::now();
+    // the scenario (common/scenario_file.hpp): flags given on the command line win
+    std::optional<hfdem::examples::scenario> scen;
+    if (!scenario_file.empty()) {
+      scen = hfdem::examples::read_scenario(scenario_file);
+      const auto& so = scen->specimen;
+      if (so.sample && !app.count("--sample")) sample = *so.sample;
+      if (so.resolution && !app.count("--resolution")) shared.resolution = *so.resolution;
+      if (so.seed && !app.count("--seed")) shared.seed = *so.seed;
+    }
     ex::hf_params p{.sample = example_cli::with_flag("--sample", [&]() -> const ex::hf_sample& { return ex::hf_sample_by_name(sample); })};
+    if (scen) hfdem::examples::apply_scenario_specimen(*scen, p);
     example_hf::apply_hf_options(shared, p);
     if (app.count("--rmin")) p.r_min = rmin;
     p.fluid_bulk_modulus = kf;
@@ -233,6 +250,14 @@ int main(int argc, char** argv) {
     if (!aperture_file.empty()) p.aperture = example_params::read_aperture(aperture_file);
     if (!params_file.empty()) p.micro = example_params::material_from(example_params::read_parameter_file(params_file, "--params"));
     example_hf::apply_model_preset(shared, p);  // --model study refuses contradicting settings
+    // natural fractures of the scenario (experiment/hf_natural_fractures.hpp): fillings by name,
+    // geometry checked here, before anything is built or written
+    const ex::hf_fracture_plan plan = scen ? hfdem::examples::fracture_plan(*scen) : ex::hf_fracture_plan{};
+    if (!plan.empty()) {
+      const auto& mat = p.micro ? *p.micro : specimen::material_by_name(p.sample.material);
+      (void)ex::hf_fracture_traces(plan, {0, 0, 0.5 * p.sample.wellbore_diameter, p.sample.side, p.resolved_r_min(), 0});
+      p.install_joints = ex::joint_installer(plan, mat);
+    }
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);
     // every value checked, naming its flag, before anything is built or written
     if (app.count("--tensile-strength")) require_closed("--tensile-strength", tensile, 0.0, 1e9);
@@ -255,13 +280,17 @@ int main(int argc, char** argv) {
                      twin->tensile_strength / 1e6, twin->wall_time);
     }
     // output cursors (checkpoint sections run.*); options that change the outputs must match
-    const std::string run_options = "vtk_every=" + std::to_string(vtk_every);
+    const std::string run_options =
+        "vtk_every=" + std::to_string(vtk_every) + (scen ? "; scenario:\n" + hfdem::examples::scenario_toml(*scen) : "");
     const std::string ckpt_path = out + "/checkpoint.hfdem";
     std::uint64_t csv_at = 0, vtk_count = 0;
     frame f_init, f_peak;
     double pmax = 0;
+    example_nf::nf_run nf;
     if (restart.empty()) {
       hf.build();
+      nf = example_nf::nf_of(hf, plan, p.sample.side, p.resolved_r_min());
+      if (nf.on()) nf.baseline = ex::joint_slip_baseline(hf.sim(), nf.first_set);  // slip from the injection start
     } else {
       hf.restore(restart, [&](const io::archive_reader& r) {
         ck::check_run(r, "hydraulic_fracture", run_options);
@@ -270,7 +299,11 @@ int main(int argc, char** argv) {
         pmax = r.get_scalar<double>("run.pmax");
         f_init = get_frame(r, "run.frame_initiation");
         f_peak = get_frame(r, "run.frame_breakdown");
+        if (r.has("run.nf_slip_baseline")) nf.baseline = ex::unflatten_slip_baseline(r.get<double>("run.nf_slip_baseline"));
       });
+      const auto kept = nf.baseline;
+      nf = example_nf::nf_of(hf, plan, p.sample.side, p.resolved_r_min());
+      nf.baseline = kept;
       if (!quiet)
         std::fprintf(stderr, "%s: restarted from %s at flow step %llu, t = %.9g s\n", sample.c_str(), restart.c_str(),
                      (unsigned long long)hf.flow_steps(), hf.flow().flow_time());
@@ -283,7 +316,7 @@ int main(int argc, char** argv) {
                    hf.flow().network().volume(hf.flow().wellbore()),
                    hf.flow().network().domain_cycle(hf.flow().wellbore()).size(),
                    hf.wellbore_report().removed_inside + hf.wellbore_report().removed_loose,
-                   hf.aperture_law().matrix.residual_aperture, hf.aperture_law().matrix.half_closure_force, t_build);
+                   hf.aperture_law().base.matrix.residual_aperture, hf.aperture_law().base.matrix.half_closure_force, t_build);
 
     // ---- injection with the per-step record, frames and VTK series
     const bool resumed = !restart.empty();
@@ -309,6 +342,7 @@ int main(int argc, char** argv) {
           w.put_scalar("run.pmax", pmax);
           put_frame(w, "run.frame_initiation", f_init);
           put_frame(w, "run.frame_breakdown", f_peak);
+          if (nf.on()) w.put("run.nf_slip_baseline", ex::flatten(nf.baseline));
         });
       return stop_after > 0 && hf.flow_steps() >= stop_after;
     };
@@ -465,9 +499,9 @@ int main(int argc, char** argv) {
     j["particles"] = double(hf.sim().particles.size());
     j["domains"] = double(hf.flow().network().num_domains());
     j["pipes"] = double(hf.flow().network().num_pipes());
-    j["residual_aperture_m"] = hf.aperture_law().matrix.residual_aperture;
-    j["half_closure_force_N"] = hf.aperture_law().matrix.half_closure_force;
-    j["tension_multiplier"] = hf.aperture_law().matrix.tension_multiplier;
+    j["residual_aperture_m"] = hf.aperture_law().base.matrix.residual_aperture;
+    j["half_closure_force_N"] = hf.aperture_law().base.matrix.half_closure_force;
+    j["tension_multiplier"] = hf.aperture_law().base.matrix.tension_multiplier;
     j["aperture_source"] = aperture_file.empty() ? std::string("calibrated in place") : aperture_file;
     j["micro_parameters_source"] = params_file.empty() ? std::string("SPEC §2 table") : params_file;
     if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / ex::millidarcy;
@@ -503,6 +537,27 @@ int main(int argc, char** argv) {
                                                     rec.back().wellbore_storage - rec.back().wellbore_outflow) /
                                            rec.back().injected;
     j["wellbore_void_m3"] = rec.back().wellbore_void;
+    // natural fractures (nf_output.hpp): the classifier's wings, the joints' state
+    const auto nf_joints = nf.on() ? example_nf::joint_states(hf, nf) : std::vector<ex::nf_joint_state>{};
+    if (nf.on()) {
+      const auto wings = example_nf::classify(hf, nf, nf_joints);
+      j["wings"] = example_nf::wings_json(wings);
+      j["pressure_rebound_MPa"] = example_nf::rebound_json(wings);
+      j["natural_fractures"] = double(nf.traces.size());
+      j["natural_fracture_joints"] = double(nf_joints.size());
+      json fa = json::array();
+      for (std::size_t k = 0; k < nf.traces.size(); ++k) {
+        const std::size_t set = nf.first_set + k;
+        const auto& law = hf.aperture_law();
+        fa.push_back(set < law.fracture_aperture.size() && law.fracture_aperture[set] > 0 ? json(law.fracture_aperture[set]) : json());
+      }
+      j["natural_fracture_pipe_aperture_m"] = fa;
+      example_nf::write_joints_vtp(hf, nf_joints, fs::path(out) / "vtk" / "natural_fractures.vtp");
+    } else {
+      j["wings"] = json::array();
+      j["pressure_rebound_MPa"] = json();
+    }
+    j["scenario"] = scenario_file.empty() ? json() : json(scenario_file);
     j["wall_time_build_s"] = t_build;
     j["wall_time_injection_s"] = t_inject;
     j["wall_time_s"] = wall;
@@ -518,9 +573,9 @@ int main(int argc, char** argv) {
                      {.quiet = quiet});
     const double pm = 1.1 * ev.breakdown_pressure / 1e6, tm = t.back();
     frame f_end = capture(hf);
-    if (f_init.set) write_frame(f_init, hf, fs::path(out) / "frames" / "initiation", sample + " at initiation", pm, tm, quiet);
-    if (f_peak.set) write_frame(f_peak, hf, fs::path(out) / "frames" / "breakdown", sample + " at breakdown", pm, tm, quiet);
-    write_frame(f_end, hf, fs::path(out) / "frames" / "end", sample + " at the end", pm, tm, quiet);
+    if (f_init.set) write_frame(f_init, hf, fs::path(out) / "frames" / "initiation", sample + " at initiation", pm, tm, quiet, nf);
+    if (f_peak.set) write_frame(f_peak, hf, fs::path(out) / "frames" / "breakdown", sample + " at breakdown", pm, tm, quiet, nf);
+    write_frame(f_end, hf, fs::path(out) / "frames" / "end", sample + " at the end", pm, tm, quiet, nf);
     folder.commit_summary();
 
     std::printf("%s (%s, %zu discs): initiation %.3f MPa (first wellbore break %.3f MPa), breakdown %.3f MPa at %.4g s, "

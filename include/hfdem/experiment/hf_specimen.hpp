@@ -21,6 +21,12 @@ namespace hfdem::experiment {
 using hf_model = specimen::genesis_model;
 using hf_simulation = simulation<hf_model>;
 
+/// Where the joints of hf_params::install_joints go: the wellbore centre and radius, the side,
+/// R_min and the measured mean radius of the packing [m].
+struct hf_site {
+  double x = 0, y = 0, wellbore_radius = 0, side = 0, r_min = 0, mean_radius = 0;
+};
+
 enum class hf_resolution { coarse, spec };
 
 inline hf_resolution hf_resolution_by_name(std::string_view s) {

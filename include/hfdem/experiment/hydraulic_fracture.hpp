@@ -122,6 +122,7 @@
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/experiment/permeameter.hpp>
 #include <hfdem/flow/aperture/per_class.hpp>
+#include <hfdem/flow/aperture/per_joint_set.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
@@ -133,6 +134,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -171,6 +173,11 @@ struct hf_params {
   /// Aperture law; unset = calibrate w0 on the confined specimen to the sample's permeability.
   std::optional<flow::residual_closure::params> aperture{};
   double tension_multiplier = 1.0;    ///< m_w [-] in [0, 1] when calibrating
+  /// Further joints (natural fractures, experiment/hf_natural_fractures.hpp), installed after the
+  /// notch and before the equilibrium: called with the simulation and the site; returns the
+  /// fracture pipe aperture w_f of each joint set [m] (flow/aperture/per_joint_set.hpp; 0 or a
+  /// set beyond the end: the matrix law). Unset: none. A restored run has them from its checkpoint.
+  std::function<std::vector<double>(hf_simulation&, const hf_site&)> install_joints{};
   /// Dry specimen (SPEC.md §4): a domain at zero pressure has not been reached by the fluid, so
   /// its mechanical volume change does not pressurise it (file comment).
   bool dry_pores = false;
@@ -337,7 +344,8 @@ struct hf_record {
 /// inside (the coupling must not move: it points the crack clock at its fluid clock).
 class hydraulic_fracture {
  public:
-  using law = flow::per_class<flow::residual_closure, flow::residual_closure>;
+  /// Matrix and notch pipes: residual_closure; natural-fracture pipes: their w_f (install_joints).
+  using law = flow::per_joint_set<flow::per_class<flow::residual_closure, flow::residual_closure>>;
   using coupling = flow::coupled_flow<hf_simulation, law, flow::implicit_solver<double>>;
 
   explicit hydraulic_fracture(const hf_params& p) : p_(p) { p_.validate(); }
@@ -357,14 +365,15 @@ class hydraulic_fracture {
     centre_ = {0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
     // aperture parameters: given, or calibrated to the sample's permeability (MODEL.md §8.9)
     if (p_.aperture) {
-      law_.matrix = *p_.aperture;
+      law_.base.matrix = *p_.aperture;
     } else {
       aperture_calibration_params cp{.target_permeability = p_.sample.permeability_md * millidarcy,
                                      .tension_multiplier = p_.tension_multiplier};
       calibration_ = calibrate_aperture(sim_, box.x0, box.x1, box.y0, box.y1, cp);
-      law_.matrix = calibration_->law;
+      law_.base.matrix = calibration_->law;
     }
-    law_.fracture = law_.matrix;
+    law_.base.fracture = law_.base.matrix;
+    law_.tension_multiplier = law_.base.matrix.tension_multiplier;
     // wellbore and notch (SPEC.md §4)
     r_w_ = 0.5 * p_.sample.wellbore_diameter;
     well_rep_ = specimen::carve_wellbore(sim_, {.x = centre_.x, .y = centre_.y, .radius = r_w_});
@@ -383,6 +392,10 @@ class hydraulic_fracture {
       notch_rep_ = install(notch_angle_);
       for (double a : p_.extra_notch_angles_deg)   // further notch lines (SPEC R3b notch pairs)
         notch_rep_.contacts += install(a).contacts;
+    }
+    if (p_.install_joints) {  // natural fractures (hf_params::install_joints)
+      law_.fracture_aperture = p_.install_joints(sim_, hf_site{centre_.x, centre_.y, r_w_, p_.sample.side, rmin, rbar});
+      law_.validate();
     }
     settle_ = specimen::equilibrate(sim_, vessel_, g_, p_.settle_cycles, g_.stress_tolerance, [](const auto&) {});
     sim_.cracks.clear();  // cracks of the confinement / carving are not part of the injection record
@@ -821,7 +834,9 @@ class hydraulic_fracture {
     if (calibration_)
       w.put("hf.calibration", std::vector<double>{calibration_->permeability, calibration_->relative_error,
                                                    calibration_->converged ? 1.0 : 0.0});
-    w.put_scalar("hf.law", law_);
+    w.put_scalar("hf.law", law_.base);
+    w.put("hf.law.fracture_aperture", law_.fracture_aperture);
+    w.put_scalar("hf.law.tension_multiplier", law_.tension_multiplier);
     std::vector<std::uint32_t> ids(wb_ids_.begin(), wb_ids_.end());
     std::sort(ids.begin(), ids.end());
     w.put("hf.wellbore_ids", ids);
@@ -860,8 +875,14 @@ class hydraulic_fracture {
       calibration_->relative_error = cv[1];
       calibration_->converged = cv[2] != 0;
     }
-    law_ = r.get_scalar<law::params>("hf.law");
-    if (calibration_) calibration_->law = law_.matrix;
+    law_.base = r.get_scalar<decltype(law_.base)>("hf.law");
+    law_.fracture_aperture.clear();
+    law_.tension_multiplier = law_.base.matrix.tension_multiplier;
+    if (r.has("hf.law.fracture_aperture")) {
+      law_.fracture_aperture = r.get<double>("hf.law.fracture_aperture");
+      law_.tension_multiplier = r.get_scalar<double>("hf.law.tension_multiplier");
+    }
+    if (calibration_) calibration_->law = law_.base.matrix;
     wb_ids_.clear();
     for (auto i : r.get<std::uint32_t>("hf.wellbore_ids")) wb_ids_.insert(i);
     wb_pipes_.clear();
