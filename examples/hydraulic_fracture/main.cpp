@@ -255,7 +255,11 @@ int main(int argc, char** argv) {
     const ex::hf_fracture_plan plan = scen ? hfdem::examples::fracture_plan(*scen) : ex::hf_fracture_plan{};
     if (!plan.empty()) {
       const auto& mat = p.micro ? *p.micro : specimen::material_by_name(p.sample.material);
-      (void)ex::hf_fracture_traces(plan, {0, 0, 0.5 * p.sample.wellbore_diameter, p.sample.side, p.resolved_r_min(), 0});
+      try {
+        (void)ex::hf_fracture_traces(plan, {0, 0, 0.5 * p.sample.wellbore_diameter, p.sample.side, p.resolved_r_min(), 0});
+      } catch (const hfdem::invalid_parameter& e) {  // fractures[k]: the scenario's fractures, then the pairs' (+b, -b)
+        throw hfdem::invalid_parameter(std::string(e.what()) + " (scenario file '" + scenario_file + "')");
+      }
       p.install_joints = ex::joint_installer(plan, mat);
     }
     const ck::every ck_every = every.empty() ? ck::every{} : ck::parse_every(every);

@@ -59,7 +59,9 @@ inline std::array<an::wing_interaction, 2> classify(const ex::hydraulic_fracture
                                                     const std::vector<ex::nf_joint_state>& joints) {
   an::interaction_input in;
   in.wellbore = hf.centre();
-  in.wellbore_radius = hf.wellbore_radius();
+  // the notch is part of the hole (as the experiment's own first-wellbore-crack rule): a wing
+  // starts at the notch tip
+  in.wellbore_radius = hf.wellbore_radius() + (std::isfinite(hf.notch_length()) ? hf.notch_length() : 0.0);
   in.mean_diameter = 2 * ex::mean_radius(hf.sim());
   in.wing_azimuth = {0.0, 3.14159265358979323846};
   in.cracks = an::cracks_from_log(hf.sim().cracks);

@@ -22,6 +22,9 @@ import shutil
 import subprocess
 import sys
 
+# scenario files with one defect each (tests/examples/scenarios)
+SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
+
 # (arguments, flag that stderr must name); every row must exit with status 2
 BAD = {
     "hydraulic_fracture": [
@@ -49,6 +52,10 @@ BAD = {
         (["--aperture", "/nonexistent/aperture.toml"], "--aperture"),
         (["--restart", "/nonexistent/checkpoint.hfdem"], "/nonexistent/checkpoint.hfdem"),
         (["--no-such-flag"], "--no-such-flag"),
+        (["--scenario", "/nonexistent/scenario.toml"], "--scenario"),
+        (["--scenario", os.path.join(SCENARIOS, "unknown_key.toml")], "fracture_pair[0].colour"),
+        (["--scenario", os.path.join(SCENARIOS, "bad_filling.toml")], "fracture[0].filling"),
+        (["--scenario", os.path.join(SCENARIOS, "fracture_cuts_wellbore.toml")], "fractures[0] (distance to the wellbore centre)"),
     ],
     "hf_isotropic": [
         (["--stresses", "-1"], "--stresses"),
@@ -91,6 +98,13 @@ BAD = {
         (["--cut", "nan"], "--cut"),
         (["--scheme", "nosuch"], "--scheme"),
     ],
+    "nf_lab": [
+        (["--test", "8"], "--test"),
+        (["--test", "0"], "--test"),
+        (["--test", "1,2"], "--test"),
+        (["--test", "1", "--scenarios", "/nonexistent"], "--scenarios"),
+        (["--no-such-flag"], "--no-such-flag"),
+    ],
     "lap_shear": [
         (["--filling", "cement", "--seed", "-1"], "--seed"),
         (["--filling", "cement", "--seeds", "0"], "--seeds"),
@@ -109,6 +123,7 @@ VALID = {
     "flow_linear": ["--quiet"],
     "flow_radial": ["--quiet"],
     "lap_shear": ["--quiet", "--filling", "cement"],
+    "nf_lab": ["--quiet", "--test", "1"],
 }
 
 failures = []

@@ -3,7 +3,7 @@
 # arguments per example (exit status 2, the flag named, nothing written), a locked --out
 # (exit 4), a non-empty --out without --overwrite (exit 2); check_bad_arguments.py.
 if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
-  foreach(_ex hydraulic_fracture hf_isotropic rock_specimen calibrate calibrate_permeability flow_linear flow_radial lap_shear)
+  foreach(_ex hydraulic_fracture hf_isotropic rock_specimen calibrate calibrate_permeability flow_linear flow_radial lap_shear nf_lab)
     add_test(NAME "examples: ${_ex} refuses bad arguments (exit 2, flag named), a locked --out (exit 4), a non-empty --out (exit 2)"
              COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_bad_arguments.py
                      --work ${CMAKE_CURRENT_BINARY_DIR}/bad_arguments_${_ex} --example ${_ex} $<TARGET_FILE:${_ex}>)
