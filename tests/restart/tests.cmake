@@ -13,6 +13,14 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
                    --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_hydraulic_fracture
                    --every 120 --stop-option=--stop-after-steps --stop 300 --changed-option=--mech-steps=21
                    -- --sample mortar --resolution coarse --pressure-step 0.1e6 --quiet)
+  # a natural-fracture run (R4 test 1's scenario, ~1000 discs): joints, formed joints, fracture
+  # apertures and the slip baseline of the classifier go through the checkpoint
+  add_test(NAME "restart: hydraulic_fracture R4 natural-fracture scenario stopped and restarted equals the uninterrupted run"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/kill_and_restart.py
+                   --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_hydraulic_fracture_nf
+                   --every 150 --stop-option=--stop-after-steps --stop 500 --changed-option=--mech-steps=21
+                   -- --scenario ${PROJECT_SOURCE_DIR}/examples/scenarios/r4_test1.toml --rmin 1.2e-3
+                      --pressure-step 0.1e6 --no-specimen-tension --quiet)
   add_test(NAME "restart: calibrate ucs one seed stopped and restarted equals the uninterrupted run"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/kill_and_restart.py
                    --exe $<TARGET_FILE:calibrate> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_calibrate
@@ -31,6 +39,7 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
                        "restart: hydraulic_fracture mortar coarse killed by SIGKILL three times and restarted equals the uninterrupted run"
                        "restart: hydraulic_fracture mortar coarse on 1 and 2 threads writes identical outputs"
                        "restart: calibrate ucs one seed stopped and restarted equals the uninterrupted run"
+                       "restart: hydraulic_fracture R4 natural-fracture scenario stopped and restarted equals the uninterrupted run"
                        PROPERTIES TIMEOUT 600)
   # two OpenMP threads beside another test would oversubscribe the two cores
   set_tests_properties("restart: hydraulic_fracture mortar coarse on 1 and 2 threads writes identical outputs"

@@ -486,6 +486,14 @@ class coupled_flow {
 
   // ---- checkpoint / restart (issue 3 item 5) ---------------------------------------------
 
+  /// Law parameters that are not trivially copyable (e.g. per_joint_set's per-set apertures)
+  /// are not in the coupling's sections: the owner restores them with set_law_params after
+  /// restore mode (hydraulic_fracture does). Checked before they replace the current ones.
+  void set_law_params(const law_params& lp) {
+    lp.validate();
+    lp_ = lp;
+  }
+
   /// \brief Adds the coupling's sections ("flow.*") to a checkpoint: parameters, law
   /// parameters, schedule, the inputs the network was built from (edge list, edge sources,
   /// side reservoirs, disc centres and radii at construction), the flow_state, the fluid
