@@ -6,7 +6,8 @@
 //    names: sample (the sample's), none, sigma_H (0 deg), sigma_h (90 deg), orthogonal_pairs
 //    (SPEC §5: two orthogonal pairs of small notches on the wellbore wall, notch lines at 0 and
 //    90 deg, the sample's notch length). t_max_s is hf_params::max_time, the flow-time cap
-//    before the fracture reaches a side.
+//    before the fracture reaches a side; reach_pressure_drop (default 0.1 with natural
+//    fractures) is hf_params::reach_pressure_drop.
 //  * fracture_plan: the [[fracture]], [[fracture_pair]] and [[fracture_set]] tables as an
 //    experiment::hf_fracture_plan, fillings read by name (filling_file.hpp), permeabilities in
 //    md. A fracture pair (SPEC §6) is two fractures of length l centred at (+b, 0) and (-b, 0),
@@ -33,6 +34,10 @@ inline void apply_scenario_specimen(const scenario& s, experiment::hf_params& p)
   if (s.stress.sigma_H_Pa) p.sample.sigma_H = *s.stress.sigma_H_Pa;
   if (s.stress.sigma_h_Pa) p.sample.sigma_h = *s.stress.sigma_h_Pa;
   if (s.run.t_max_s) p.max_time = *s.run.t_max_s;
+  // natural fractures: shear cracks along a stressed fracture can reach a side before the
+  // hydraulic fracture breaks down; only cracks after the pressure fell 10 % below its peak
+  // count for the stop (hf_params::reach_pressure_drop)
+  p.reach_pressure_drop = s.run.reach_pressure_drop.value_or(s.has_natural_fractures() ? 0.1 : 0.0);
   if (o.notch && *o.notch != "sample") {
     p.extra_notch_angles_deg.clear();
     p.notch_angle_deg.reset();

@@ -9,7 +9,9 @@
 //               resolution (coarse | spec), seed (integer), notch (sample | none | sigma_H |
 //               sigma_h | orthogonal_pairs)
 //   [stress]    sigma_H_Pa (along +x), sigma_h_Pa (along +y)
-//   [run]       t_max_s (flow-time cap before the fracture reaches a side: hf_params::max_time)
+//   [run]       t_max_s (flow-time cap before the fracture reaches a side: hf_params::max_time),
+//               reach_pressure_drop (hf_params::reach_pressure_drop, [0, 1); default 0.1 with
+//               natural fractures, else 0: common/hf_scenario.hpp)
 //   [[fracture]]       x_m, y_m (centre relative to the wellbore centre), angle_deg (trace
 //                      direction from +x), length_m (required unless through), through,
 //                      filling (required), permeability_md
@@ -62,6 +64,7 @@ struct scenario_stress {
 
 struct scenario_run {
   std::optional<double> t_max_s;
+  std::optional<double> reach_pressure_drop;
   bool operator==(const scenario_run&) const = default;
 };
 
@@ -273,8 +276,9 @@ inline scenario parse_scenario(std::string_view text, const std::string& file = 
     s.stress.sigma_h_Pa = rd.number(*t, "sigma_h_Pa", p, 0, scenario_max_stress);
   }
   if (const auto* t = rd.table(doc, "run")) {
-    rd.only(*t, {"t_max_s"}, "run.");
+    rd.only(*t, {"t_max_s", "reach_pressure_drop"}, "run.");
     s.run.t_max_s = rd.number(*t, "t_max_s", "run.", 0, scenario_max_time, true);
+    s.run.reach_pressure_drop = rd.number(*t, "reach_pressure_drop", "run.", 0, 0.99);
   }
   const auto tables = rd.tables(doc, "fracture");
   for (std::size_t k = 0; k < tables.size(); ++k) {
@@ -359,7 +363,10 @@ inline std::string scenario_toml(const scenario& s, std::string_view comment = {
   if (s.stress.sigma_H_Pa) st.insert("sigma_H_Pa", *s.stress.sigma_H_Pa);
   if (s.stress.sigma_h_Pa) st.insert("sigma_h_Pa", *s.stress.sigma_h_Pa);
   if (!st.empty()) doc.insert("stress", st);
-  if (s.run.t_max_s) doc.insert("run", toml::table{{"t_max_s", *s.run.t_max_s}});
+  toml::table run;
+  if (s.run.t_max_s) run.insert("t_max_s", *s.run.t_max_s);
+  if (s.run.reach_pressure_drop) run.insert("reach_pressure_drop", *s.run.reach_pressure_drop);
+  if (!run.empty()) doc.insert("run", run);
   if (!s.fractures.empty()) {
     toml::array a;
     for (const auto& f : s.fractures) {

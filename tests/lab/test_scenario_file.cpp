@@ -31,6 +31,7 @@ sigma_h_Pa = 6.89e6
 
 [run]
 t_max_s = 5000
+reach_pressure_drop = 0.2
 
 [[fracture]]
 x_m = 0.0375
@@ -89,6 +90,7 @@ TEST_CASE("scenario file: every key reads as written, and read -> write -> read 
   CHECK(*s.specimen.notch == "orthogonal_pairs");
   CHECK(*s.stress.sigma_H_Pa == 13.79e6);
   CHECK(*s.run.t_max_s == 5000.0);  // a TOML integer for a float key
+  CHECK(*s.run.reach_pressure_drop == 0.2);
   REQUIRE(s.fractures.size() == 2);
   CHECK(s.fractures[0].through);
   CHECK(!s.fractures[0].length_m);
@@ -153,6 +155,7 @@ TEST_CASE("scenario file: defects name the file and the key") {
   check_error("specimen = 3\n", "specimen", "must be a table");
   check_error("[stress]\nsigma_h_Pa = -1.0\n", "stress.sigma_h_Pa", "outside the allowed range [0, 1e+09]");
   check_error("[run]\nt_max_s = 0\n", "run.t_max_s", "outside the allowed range (0");
+  check_error("[run]\nreach_pressure_drop = 1\n", "run.reach_pressure_drop", "outside the allowed range [0, 0.99]");
   check_error("[[fracture]]\nlength_m = 0.03\n", "fracture[0].filling", "is missing");
   check_error("[[fracture]]\nfilling = \"cement\"\n", "fracture[0].length_m", "required unless through");
   check_error("[[fracture]]\nlength_m = 0.03\nfilling = \"epoxy\"\n", "fracture[0].filling", "not a known filling");

@@ -97,7 +97,8 @@
 /// R_max of a side of the box (the fracture reached the boundary, at t_r = reached_time()), the
 /// run continues for at least `post_reach_fraction` t_r and then until the wellbore pressure has
 /// stabilised, at most to (1 + `max_post_reach_fraction`) t_r; or it ends at max_time (only before
-/// reaching: after it the post-reach cap governs) / max_flow_steps. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
+/// reaching: after it the post-reach cap governs) / max_flow_steps. With reach_pressure_drop > 0 only cracks
+/// formed after the pressure peak count, once P fell that fraction below the peak. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
 /// (analysis::stabilised_pressure, the code find_pressure_events uses) on the series (0, 0),
 /// then (time, pressure) of every record, with pressure_event_settings(): breakdown up to t_r,
 /// window = the last `plateau_fraction` of [t_r, t], LS drift over it at most
@@ -217,6 +218,11 @@ struct hf_params {
   double min_flow_fraction = 1e-3;    ///< smallest dt_f / ramp step [-], > 0
   // stopping
   double boundary_margin = 2.0;       ///< "reached the boundary": crack within this x R_max of a side [-], > 0
+  /// A side counts as reached only by cracks formed after the wellbore pressure fell this
+  /// fraction below its running peak [-], in [0, 1); 0 = any crack after the first wellbore
+  /// crack (file comment: stop). Natural-fracture runs use 0.1 (common/hf_scenario.hpp): shear
+  /// cracks along a stressed natural fracture can reach a side before breakdown.
+  double reach_pressure_drop = 0;
   double post_reach_fraction = 0.5;   ///< continue at least this fraction of the elapsed time after reaching [-], >= 0
   /// Stop at the latest this fraction of the elapsed time after reaching, stabilised or not [-],
   /// >= post_reach_fraction (= post_reach_fraction: the fixed post-reach time of before).
@@ -276,6 +282,7 @@ struct hf_params {
     require_at_least("max_dt_growth", max_dt_growth, 1.0);
     require_positive("min_flow_fraction", min_flow_fraction);
     require_positive("boundary_margin", boundary_margin);
+    if (!(reach_pressure_drop >= 0 && reach_pressure_drop < 1)) throw_invalid("reach_pressure_drop", reach_pressure_drop, "[0, 1)");
     require_non_negative("post_reach_fraction", post_reach_fraction);
     require_finite("max_post_reach_fraction", max_post_reach_fraction);
     require_at_least("max_post_reach_fraction", max_post_reach_fraction, post_reach_fraction);
@@ -561,7 +568,7 @@ class hydraulic_fracture {
           if (std::hypot(dx, dy) <= reach) first_wb_crack_ = k;
         }
       }
-      if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, first_wb_crack_))
+      if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, reach_scan_from()))
         reached_time_ = rec.time;
       if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction)) {
         const bool stabilised = pressure_stabilised();  // file comment: stop
@@ -697,6 +704,7 @@ class hydraulic_fracture {
     num("max_dt_growth", p_.max_dt_growth);
     num("min_flow_fraction", p_.min_flow_fraction);
     num("boundary_margin", p_.boundary_margin);
+    if (p_.reach_pressure_drop > 0) num("reach_pressure_drop", p_.reach_pressure_drop);
     num("post_reach_fraction", p_.post_reach_fraction);
     num("max_post_reach_fraction", p_.max_post_reach_fraction);
     num("plateau_fraction", p_.plateau_fraction);
@@ -1041,6 +1049,17 @@ class hydraulic_fracture {
     auto& s = stabilised_scratch_;
     fill_pressure_series(s);
     return analysis::stabilised_pressure(s.time, s.pressure, pressure_event_settings()).stabilised;
+  }
+  // First crack that may reach a side: after the first wellbore crack and, with
+  // reach_pressure_drop, formed after the pressure peak once P fell that fraction below it
+  // (npos before: nothing counts yet).
+  std::size_t reach_scan_from() const {
+    if (!(p_.reach_pressure_drop > 0)) return first_wb_crack_;
+    std::size_t peak = 0;
+    for (std::size_t k = 1; k < records_.size(); ++k)
+      if (records_[k].pressure > records_[peak].pressure) peak = k;
+    if (records_.empty() || !(records_.back().pressure <= (1 - p_.reach_pressure_drop) * records_[peak].pressure)) return npos;
+    return std::max(first_wb_crack_, records_[peak].cracks);
   }
   bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
     const double m = p_.boundary_margin * r_max_;
