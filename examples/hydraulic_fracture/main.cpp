@@ -4,6 +4,8 @@
 // (analysis/pressure_events.hpp, analysis/fracture_metrics.hpp, analysis/breakdown_criteria.hpp).
 //
 //   build/examples/hydraulic_fracture --sample mortar --out DIR [--resolution coarse|spec]
+//       [--scenario FILE.toml] (specimen, stresses, notch and natural fractures, common/scenario_file.hpp;
+//       with natural fractures summary.json gets `wings`, nf_output.hpp)
 //       [--aperture DIR/aperture.toml] [--fluid-bulk-modulus Pa] [--mech-steps N] [--seed N]
 //       [--tensile-strength Pa] [--quiet] [--checkpoint-every N|Ts] [--restart DIR/checkpoint.hfdem]
 //       [--stop-after-steps N] [--post-reach-fraction f] [--max-post-reach-fraction f]
