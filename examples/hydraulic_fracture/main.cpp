@@ -190,6 +190,7 @@ frame get_frame(const io::archive_reader& r, const std::string& name) {
 int main(int argc, char** argv) {
   CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
   std::string sample = "mortar", out, aperture_file, params_file, every, restart, scenario_file;
+  std::vector<std::string> pair_flags;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   double c_inj = 0;
   std::uint64_t mech = 20, vtk_every = 25, stop_after = 0;
@@ -202,6 +203,9 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_file,
                  "scenario TOML (examples/scenarios; docs/natural_fractures.md): specimen, stresses, natural "
                  "fractures; a flag given overrides the scenario's value");
+  app.add_option("--fracture-pair", pair_flags,
+                 "b,l,alpha,filling,K_md: a SPEC R5 fracture pair [m, m, deg, name, md] (repeatable; replaces the "
+                 "scenario's [[fracture_pair]] tables)");
   app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
   app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
   app.add_option("--params", params_file, "micro-parameters (material.toml, e.g. calibrate --fit's fitted.toml; default: SPEC §2 row)");
@@ -236,6 +240,26 @@ int main(int argc, char** argv) {
       if (so.sample && !app.count("--sample")) sample = *so.sample;
       if (so.resolution && !app.count("--resolution")) shared.resolution = *so.resolution;
       if (so.seed && !app.count("--seed")) shared.seed = *so.seed;
+    }
+    if (!pair_flags.empty()) {  // read as [[fracture_pair]] tables: the scenario reader's checks and messages
+      std::string text;
+      for (const auto& f : pair_flags) {
+        std::vector<std::string> v;
+        for (std::size_t a = 0;;) {
+          const std::size_t b = f.find(',', a);
+          v.push_back(f.substr(a, b == std::string::npos ? std::string::npos : b - a));
+          if (b == std::string::npos) break;
+          a = b + 1;
+        }
+        if (v.size() != 5 || v[3].empty() || v[3].find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
+          throw hfdem::invalid_parameter("hfdem: parameter '--fracture-pair' = '" + f +
+                                         "' is not b,l,alpha,filling,K_md (numbers and a filling name)");
+        text += "[[fracture_pair]]\ndistance_m = " + v[0] + "\nlength_m = " + v[1] + "\nalpha_deg = " + v[2] +
+                "\nfilling = \"" + v[3] + "\"\npermeability_md = " + v[4] + "\n";
+      }
+      const auto pairs = hfdem::examples::parse_scenario(text, "--fracture-pair").fracture_pairs;
+      if (!scen) scen.emplace();
+      scen->fracture_pairs = pairs;
     }
     ex::hf_params p{.sample = example_cli::with_flag("--sample", [&]() -> const ex::hf_sample& { return ex::hf_sample_by_name(sample); })};
     if (scen) hfdem::examples::apply_scenario_specimen(*scen, p);
@@ -564,6 +588,7 @@ int main(int argc, char** argv) {
       j["pressure_rebound_MPa"] = json();
     }
     j["scenario"] = scenario_file.empty() ? json() : json(scenario_file);
+    if (!pair_flags.empty()) j["fracture_pair_flags"] = pair_flags;
     j["wall_time_build_s"] = t_build;
     j["wall_time_injection_s"] = t_inject;
     j["wall_time_s"] = wall;
