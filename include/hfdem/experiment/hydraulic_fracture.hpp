@@ -97,7 +97,8 @@
 /// R_max of a side of the box (the fracture reached the boundary, at t_r = reached_time()), the
 /// run continues for at least `post_reach_fraction` t_r and then until the wellbore pressure has
 /// stabilised, at most to (1 + `max_post_reach_fraction`) t_r; or it ends at max_time (only before
-/// reaching: after it the post-reach cap governs) / max_flow_steps. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
+/// reaching: after it the post-reach cap governs) / max_flow_steps. With reach_pressure_drop > 0 only cracks
+/// formed after the pressure peak count, once P fell that fraction below the peak. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
 /// (analysis::stabilised_pressure, the code find_pressure_events uses) on the series (0, 0),
 /// then (time, pressure) of every record, with pressure_event_settings(): breakdown up to t_r,
 /// window = the last `plateau_fraction` of [t_r, t], LS drift over it at most
@@ -122,6 +123,7 @@
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/experiment/permeameter.hpp>
 #include <hfdem/flow/aperture/per_class.hpp>
+#include <hfdem/flow/aperture/per_joint_set.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
@@ -133,6 +135,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -171,6 +174,11 @@ struct hf_params {
   /// Aperture law; unset = calibrate w0 on the confined specimen to the sample's permeability.
   std::optional<flow::residual_closure::params> aperture{};
   double tension_multiplier = 1.0;    ///< m_w [-] in [0, 1] when calibrating
+  /// Further joints (natural fractures, experiment/hf_natural_fractures.hpp), installed after the
+  /// notch and before the equilibrium: called with the simulation and the site; returns the
+  /// fracture pipe aperture w_f of each joint set [m] (flow/aperture/per_joint_set.hpp; 0 or a
+  /// set beyond the end: the matrix law). Unset: none. A restored run has them from its checkpoint.
+  std::function<std::vector<double>(hf_simulation&, const hf_site&)> install_joints{};
   /// Dry specimen (SPEC.md §4): a domain at zero pressure has not been reached by the fluid, so
   /// its mechanical volume change does not pressurise it (file comment).
   bool dry_pores = false;
@@ -210,6 +218,11 @@ struct hf_params {
   double min_flow_fraction = 1e-3;    ///< smallest dt_f / ramp step [-], > 0
   // stopping
   double boundary_margin = 2.0;       ///< "reached the boundary": crack within this x R_max of a side [-], > 0
+  /// A side counts as reached only by cracks formed after the wellbore pressure fell this
+  /// fraction below its running peak [-], in [0, 1); 0 = any crack after the first wellbore
+  /// crack (file comment: stop). Natural-fracture runs use 0.1 (common/hf_scenario.hpp): shear
+  /// cracks along a stressed natural fracture can reach a side before breakdown.
+  double reach_pressure_drop = 0;
   double post_reach_fraction = 0.5;   ///< continue at least this fraction of the elapsed time after reaching [-], >= 0
   /// Stop at the latest this fraction of the elapsed time after reaching, stabilised or not [-],
   /// >= post_reach_fraction (= post_reach_fraction: the fixed post-reach time of before).
@@ -269,6 +282,7 @@ struct hf_params {
     require_at_least("max_dt_growth", max_dt_growth, 1.0);
     require_positive("min_flow_fraction", min_flow_fraction);
     require_positive("boundary_margin", boundary_margin);
+    if (!(reach_pressure_drop >= 0 && reach_pressure_drop < 1)) throw_invalid("reach_pressure_drop", reach_pressure_drop, "[0, 1)");
     require_non_negative("post_reach_fraction", post_reach_fraction);
     require_finite("max_post_reach_fraction", max_post_reach_fraction);
     require_at_least("max_post_reach_fraction", max_post_reach_fraction, post_reach_fraction);
@@ -337,7 +351,8 @@ struct hf_record {
 /// inside (the coupling must not move: it points the crack clock at its fluid clock).
 class hydraulic_fracture {
  public:
-  using law = flow::per_class<flow::residual_closure, flow::residual_closure>;
+  /// Matrix and notch pipes: residual_closure; natural-fracture pipes: their w_f (install_joints).
+  using law = flow::per_joint_set<flow::per_class<flow::residual_closure, flow::residual_closure>>;
   using coupling = flow::coupled_flow<hf_simulation, law, flow::implicit_solver<double>>;
 
   explicit hydraulic_fracture(const hf_params& p) : p_(p) { p_.validate(); }
@@ -357,14 +372,15 @@ class hydraulic_fracture {
     centre_ = {0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
     // aperture parameters: given, or calibrated to the sample's permeability (MODEL.md §8.9)
     if (p_.aperture) {
-      law_.matrix = *p_.aperture;
+      law_.base.matrix = *p_.aperture;
     } else {
       aperture_calibration_params cp{.target_permeability = p_.sample.permeability_md * millidarcy,
                                      .tension_multiplier = p_.tension_multiplier};
       calibration_ = calibrate_aperture(sim_, box.x0, box.x1, box.y0, box.y1, cp);
-      law_.matrix = calibration_->law;
+      law_.base.matrix = calibration_->law;
     }
-    law_.fracture = law_.matrix;
+    law_.base.fracture = law_.base.matrix;
+    law_.tension_multiplier = law_.base.matrix.tension_multiplier;
     // wellbore and notch (SPEC.md §4)
     r_w_ = 0.5 * p_.sample.wellbore_diameter;
     well_rep_ = specimen::carve_wellbore(sim_, {.x = centre_.x, .y = centre_.y, .radius = r_w_});
@@ -383,6 +399,10 @@ class hydraulic_fracture {
       notch_rep_ = install(notch_angle_);
       for (double a : p_.extra_notch_angles_deg)   // further notch lines (SPEC R3b notch pairs)
         notch_rep_.contacts += install(a).contacts;
+    }
+    if (p_.install_joints) {  // natural fractures (hf_params::install_joints)
+      law_.fracture_aperture = p_.install_joints(sim_, hf_site{centre_.x, centre_.y, r_w_, p_.sample.side, rmin, rbar});
+      law_.validate();
     }
     settle_ = specimen::equilibrate(sim_, vessel_, g_, p_.settle_cycles, g_.stress_tolerance, [](const auto&) {});
     sim_.cracks.clear();  // cracks of the confinement / carving are not part of the injection record
@@ -548,7 +568,7 @@ class hydraulic_fracture {
           if (std::hypot(dx, dy) <= reach) first_wb_crack_ = k;
         }
       }
-      if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, first_wb_crack_))
+      if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, reach_scan_from()))
         reached_time_ = rec.time;
       if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction)) {
         const bool stabilised = pressure_stabilised();  // file comment: stop
@@ -618,6 +638,7 @@ class hydraulic_fracture {
       flow_ = std::make_unique<coupling>(sim_, r);
       apply_injection_compliance();
       load_state(r);
+      flow_->set_law_params(law_);  // per-set fracture apertures: not in the coupling's sections
       extra(r);
     });
     built_ = true;
@@ -683,6 +704,7 @@ class hydraulic_fracture {
     num("max_dt_growth", p_.max_dt_growth);
     num("min_flow_fraction", p_.min_flow_fraction);
     num("boundary_margin", p_.boundary_margin);
+    if (p_.reach_pressure_drop > 0) num("reach_pressure_drop", p_.reach_pressure_drop);
     num("post_reach_fraction", p_.post_reach_fraction);
     num("max_post_reach_fraction", p_.max_post_reach_fraction);
     num("plateau_fraction", p_.plateau_fraction);
@@ -821,7 +843,9 @@ class hydraulic_fracture {
     if (calibration_)
       w.put("hf.calibration", std::vector<double>{calibration_->permeability, calibration_->relative_error,
                                                    calibration_->converged ? 1.0 : 0.0});
-    w.put_scalar("hf.law", law_);
+    w.put_scalar("hf.law", law_.base);
+    w.put("hf.law.fracture_aperture", law_.fracture_aperture);
+    w.put_scalar("hf.law.tension_multiplier", law_.tension_multiplier);
     std::vector<std::uint32_t> ids(wb_ids_.begin(), wb_ids_.end());
     std::sort(ids.begin(), ids.end());
     w.put("hf.wellbore_ids", ids);
@@ -860,8 +884,14 @@ class hydraulic_fracture {
       calibration_->relative_error = cv[1];
       calibration_->converged = cv[2] != 0;
     }
-    law_ = r.get_scalar<law::params>("hf.law");
-    if (calibration_) calibration_->law = law_.matrix;
+    law_.base = r.get_scalar<decltype(law_.base)>("hf.law");
+    law_.fracture_aperture.clear();
+    law_.tension_multiplier = law_.base.matrix.tension_multiplier;
+    if (r.has("hf.law.fracture_aperture")) {
+      law_.fracture_aperture = r.get<double>("hf.law.fracture_aperture");
+      law_.tension_multiplier = r.get_scalar<double>("hf.law.tension_multiplier");
+    }
+    if (calibration_) calibration_->law = law_.base.matrix;
     wb_ids_.clear();
     for (auto i : r.get<std::uint32_t>("hf.wellbore_ids")) wb_ids_.insert(i);
     wb_pipes_.clear();
@@ -1019,6 +1049,17 @@ class hydraulic_fracture {
     auto& s = stabilised_scratch_;
     fill_pressure_series(s);
     return analysis::stabilised_pressure(s.time, s.pressure, pressure_event_settings()).stabilised;
+  }
+  // First crack that may reach a side: after the first wellbore crack and, with
+  // reach_pressure_drop, formed after the pressure peak once P fell that fraction below it
+  // (npos before: nothing counts yet).
+  std::size_t reach_scan_from() const {
+    if (!(p_.reach_pressure_drop > 0)) return first_wb_crack_;
+    std::size_t peak = 0;
+    for (std::size_t k = 1; k < records_.size(); ++k)
+      if (records_[k].pressure > records_[peak].pressure) peak = k;
+    if (records_.empty() || !(records_.back().pressure <= (1 - p_.reach_pressure_drop) * records_[peak].pressure)) return npos;
+    return std::max(first_wb_crack_, records_[peak].cracks);
   }
   bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
     const double m = p_.boundary_margin * r_max_;
