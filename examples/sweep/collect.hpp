@@ -23,11 +23,21 @@ inline constexpr std::string_view r5_columns[] = {"b_cm", "l_cm", "alpha_deg", "
 
 /// Outputs read from summary.json (SCENARIO.md "Results", plus the R3 initiation).
 inline constexpr std::string_view summary_keys[] = {"breakdown_pressure_MPa", "breakdown_time_s", "initiation_pressure_MPa",
-                                                    "pressure_rebound_MPa", "stop_reason"};
+                                                    "pressure_rebound_MPa",   "stabilised_pressure_MPa", "reached_boundary_time_s",
+                                                    "stop_reason",            "particles",        "flow_steps"};
 
 /// Wing fields of the contract, flattened into the CSV in this order.
-inline constexpr std::string_view wing_keys[] = {"wing", "class", "also", "offset_mm", "tip", "intersection_time_s",
-                                                 "intersection_pressure_MPa", "reinitiation_pressure_MPa"};
+inline constexpr std::string_view wing_keys[] = {"wing",
+                                                 "class",
+                                                 "also",
+                                                 "fracture",
+                                                 "offset_mm",
+                                                 "tip",
+                                                 "intersection_time_s",
+                                                 "intersection_pressure_MPa",
+                                                 "reinitiation_time_s",
+                                                 "reinitiation_pressure_MPa",
+                                                 "pressure_rebound_MPa"};
 
 /// The value of `column` in a scenario (JSON copy), in the column's unit; null when absent.
 inline json scenario_value(const json& scenario, std::string_view column) {
@@ -66,6 +76,7 @@ inline json collect_run(const fs::path& dir, const run_row& row, const std::vect
     const std::string key(k);
     e[key] = summary && summary->contains(key) ? (*summary)[key] : json();
   }
+  // the manifest's: every attempt's wall time (summary.json's wall_time_s is the last attempt's)
   e["wall_time_s"] = manifest && manifest->contains("wall_time_s") ? (*manifest)["wall_time_s"] : json();
   e["run_folder"] = fs::relative(r.dir, dir).string();
   return e;

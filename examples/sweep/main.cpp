@@ -29,6 +29,7 @@
 #include "collect.hpp"
 #include "exit_codes.hpp"
 #include "runner.hpp"
+#include "scenario_check.hpp"
 #include "checkpointing.hpp"
 
 #include <algorithm>
@@ -51,29 +52,32 @@ namespace fs = std::filesystem;
 /// A table and base checked, with every run's scenario made: the defects, all at once, or none.
 struct prepared {
   sweep::run_table table;
-  std::string base_path, base_text;
+  std::string base_path;
   std::vector<std::string> scenario_text;  ///< per row
   std::vector<json> scenario_json;
-  std::vector<std::int64_t> seed;
+  std::vector<std::uint64_t> seed;
 };
 
-prepared prepare(const std::string& table_path, const std::string& base_path, sweep::table_defects& bad) {
+prepared prepare(const std::string& table_path, const std::string& base_path, const std::vector<std::string>& hf_args,
+                 sweep::table_defects& bad) {
   prepared p;
   p.table = sweep::read_table(table_path, bad);
   p.base_path = base_path;
-  p.base_text = hfdem::io::read_file(base_path);
-  const toml::table base = sweep::read_base(base_path);
+  const auto base = sweep::read_base(base_path);
   for (const auto& row : p.table.rows) {
     try {
-      const toml::table s = sweep::run_scenario(base, base_path, row);
-      p.scenario_text.push_back(sweep::scenario_text(s));
-      p.scenario_json.push_back(sweep::to_json(s));
+      const auto s = sweep::run_scenario(base, base_path, row);
+      p.scenario_text.push_back(sweep::run_scenario_text(s, row, table_path, base_path));
+      p.scenario_json.push_back(sweep::scenario_json(p.scenario_text.back()));
       p.seed.push_back(sweep::scenario_seed(s));
+      sweep::check_run_scenario(s, hf_args);
     } catch (const hfdem::invalid_parameter& e) {
-      bad.push_back("table '" + table_path + "' index " + std::to_string(row.index) + ": " + e.what());
-      p.scenario_text.emplace_back();
-      p.scenario_json.emplace_back();
-      p.seed.push_back(0);
+      std::string values;
+      for (const auto& [k, v] : row.values) values += (values.empty() ? "" : ", ") + k + " = " + hfdem::detail::format_value(v);
+      bad.push_back("table '" + table_path + "' row with index " + std::to_string(row.index) + " (" + values + "): " + e.what());
+      p.scenario_text.resize(p.seed.size() + 1);
+      p.scenario_json.resize(p.seed.size() + 1);
+      p.seed.resize(p.seed.size() + 1);
     }
   }
   return p;
@@ -225,6 +229,8 @@ int main(int argc, char** argv) {
   };
   CLI::App* c_validate = app.add_subcommand("validate", "check the table, the base and every run's scenario; run nothing");
   add_table(c_validate);
+  c_validate->add_option("hf_options", hf_args, "after --: the hydraulic_fracture options of `run` (--rmin, --resolution, "
+                                                "--pressure-step and --sample enter the check)");
   CLI::App* c_list = app.add_subcommand("list", "print the runs and their values");
   add_table(c_list);
   CLI::App* c_run = app.add_subcommand("run", "run one run (--index, or SLURM_ARRAY_TASK_ID) or all (--all -j N)");
@@ -251,7 +257,7 @@ int main(int argc, char** argv) {
   return example_exit::run_main("sweep", [&]() -> int {
     if (c_validate->parsed() || c_list->parsed()) {
       sweep::table_defects bad;
-      const prepared p = prepare(table, base, bad);
+      const prepared p = prepare(table, base, hf_args, bad);
       if (const int rc = report(bad); rc != example_exit::go_on) return rc;
       if (c_validate->parsed()) {
         std::printf("sweep validate: %zu runs, table '%s', base '%s': every scenario made\n", p.table.rows.size(),
@@ -264,7 +270,7 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < p.table.rows.size(); ++k) {
         std::printf("%llu", (unsigned long long)p.table.rows[k].index);
         for (const auto& [c, v] : p.table.rows[k].values) std::printf(",%s", hfdem::detail::format_value(v).c_str());
-        std::printf(",%lld\n", (long long)p.seed[k]);
+        std::printf(",%llu\n", (unsigned long long)p.seed[k]);
       }
       return 0;
     }
@@ -320,7 +326,7 @@ int main(int argc, char** argv) {
       index = std::stoull(s);
     }
     sweep::table_defects bad;
-    const prepared p = prepare(table, base, bad);
+    const prepared p = prepare(table, base, hf_args, bad);
     if (const int rc = report(bad); rc != example_exit::go_on) return rc;
     std::vector<std::size_t> todo;
     for (std::size_t k = 0; k < p.table.rows.size(); ++k)
@@ -328,7 +334,7 @@ int main(int argc, char** argv) {
     if (todo.empty())
       throw hfdem::invalid_parameter("hfdem: parameter '--index' = " + std::to_string(index) + " is no index of table '" +
                                      table + "'");
-    sweep::sweep_setup setup{.dir = fs::path(out), .exe = exe, .checkpoint_every = every, .hf_args = hf_args,
+    sweep::sweep_setup setup{.dir = fs::path(out), .exe = fs::absolute(exe).string(), .checkpoint_every = every, .hf_args = hf_args,
                              .one_thread = all};
     record_sweep(setup.dir, sweep_record(p, setup));
     if (no_resume)

@@ -15,7 +15,8 @@
 /// | t_max_s | [run] t_max_s | as is |
 ///
 /// A fracture_pair column needs exactly one [[fracture_pair]] in the base (its filling and any
-/// column the table lacks come from there). A unit change is done on the decimal text of the
+/// column the table lacks come from there). The base is read and each run's file written with
+/// the scenario reader and writer of examples/common/scenario_file.hpp. A unit change is done on the decimal text of the
 /// value (shortest round-trip form, then the power of ten in the exponent), so 6.89 MPa becomes
 /// exactly the double nearest 6.89e6 Pa, not 6.89 * 1e6 with its extra rounding.
 #pragma once
@@ -33,6 +34,7 @@
 #include <hfdem/io/atomic_file.hpp>
 
 #include "run_table.hpp"
+#include "scenario_file.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -74,47 +76,53 @@ inline double scaled(double value, int shift) {
   return std::strtod(text.c_str(), nullptr);
 }
 
-/// The base scenario file, parsed (invalid_parameter naming the file and line when it is not TOML).
-inline toml::table read_base(const std::string& path) {
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw hfdem::invalid_parameter("hfdem: base scenario '" + path + "' line " +
-                                   std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
-}
+/// The base scenario file, read strictly (scenario_file.hpp: unknown keys, types and ranges
+/// refused, naming the file and key).
+inline hfdem::examples::scenario read_base(const std::string& path) { return hfdem::examples::read_scenario(path, "--base"); }
 
 /// The scenario of `row`: `base` with the row's values written in (invalid_parameter naming the
 /// base file when a fracture_pair column has no single [[fracture_pair]] to go to).
-inline toml::table run_scenario(const toml::table& base, const std::string& base_path, const run_row& row) {
-  toml::table s = base;
+inline hfdem::examples::scenario run_scenario(const hfdem::examples::scenario& base, const std::string& base_path,
+                                              const run_row& row) {
+  hfdem::examples::scenario s = base;
   for (const auto& [column, value] : row.values) {
     const column_target& t = target_of(column);
-    toml::table* dest = nullptr;
+    const double v = scaled(value, t.shift);
     if (t.table == "fracture_pair") {
-      toml::array* pairs = s["fracture_pair"].as_array();
-      if (pairs == nullptr || pairs->size() != 1 || !(*pairs)[0].is_table())
+      if (s.fracture_pairs.size() != 1)
         throw hfdem::invalid_parameter("hfdem: base scenario '" + base_path + "' needs exactly one [[fracture_pair]] for column '" +
-                                       std::string(column) + "' (it has " +
-                                       std::to_string(pairs ? pairs->size() : 0) + ")");
-      dest = (*pairs)[0].as_table();
+                                       std::string(column) + "' (it has " + std::to_string(s.fracture_pairs.size()) + ")");
+      auto& f = s.fracture_pairs[0];
+      if (t.key == "distance_m") f.distance_m = v;
+      else if (t.key == "length_m") f.length_m = v;
+      else if (t.key == "alpha_deg") f.alpha_deg = v;
+      else f.permeability_md = v;
+    } else if (t.key == "sigma_h_Pa") {
+      s.stress.sigma_h_Pa = v;
+    } else if (t.key == "sigma_H_Pa") {
+      s.stress.sigma_H_Pa = v;
+    } else if (t.key == "side_m") {
+      s.specimen.side_m = v;
+    } else if (t.key == "seed") {
+      s.specimen.seed = std::uint64_t(v);
     } else {
-      if (!s.contains(t.table)) s.insert(t.table, toml::table{});
-      dest = s[t.table].as_table();
-      if (dest == nullptr)
-        throw hfdem::invalid_parameter("hfdem: base scenario '" + base_path + "': '" + std::string(t.table) + "' is not a table");
+      s.run.t_max_s = v;
     }
-    if (t.integer) dest->insert_or_assign(t.key, std::int64_t(value));
-    else dest->insert_or_assign(t.key, scaled(value, t.shift));
   }
   return s;
 }
 
-/// TOML text of a scenario (toml++; floats in shortest round-trip form).
-inline std::string scenario_text(const toml::table& s) {
-  std::ostringstream os;
-  os << s << "\n";
-  return os.str();
+/// The scenario file of one run: scenario_toml (scenario_file.hpp) under a comment naming the
+/// run, the table and the base; checked by reading it back (parse_scenario) as
+/// hydraulic_fracture will.
+inline std::string run_scenario_text(const hfdem::examples::scenario& s, const run_row& row, const std::string& table,
+                                     const std::string& base) {
+  std::string comment = "sweep run " + std::to_string(row.index) + " of table '" + table + "', base '" + base + "':";
+  for (const auto& [k, v] : row.values) comment += " " + k + " = " + hfdem::detail::format_value(v);
+  const std::string text = hfdem::examples::scenario_toml(s, comment);
+  if (!(hfdem::examples::parse_scenario(text, "run " + std::to_string(row.index)) == s))
+    throw hfdem::invalid_parameter("hfdem: run " + std::to_string(row.index) + ": the scenario does not read back equal");
+  return text;
 }
 
 /// A TOML node as JSON (the manifest's copy of the scenario).
@@ -139,7 +147,10 @@ inline nlohmann::ordered_json to_json(const toml::node& n) {
   return os.str();
 }
 
-/// The seed of a scenario ([specimen] seed; SCENARIO.md's default 1).
-inline std::int64_t scenario_seed(const toml::table& s) { return s["specimen"]["seed"].value_or(std::int64_t(1)); }
+/// The scenario text as JSON (the manifest's copy).
+inline nlohmann::ordered_json scenario_json(const std::string& text) { return to_json(toml::parse(text)); }
+
+/// The seed of a scenario ([specimen] seed; hydraulic_fracture's default 1).
+inline std::uint64_t scenario_seed(const hfdem::examples::scenario& s) { return s.specimen.seed.value_or(1); }
 
 }  // namespace sweep

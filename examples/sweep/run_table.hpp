@@ -185,7 +185,8 @@ inline run_table read_csv_table(const std::string& path, table_defects& bad) {
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     if (index_col) idx[r] = csv.columns[*index_col][r];
     for (std::size_t c = 0; c < csv.header.size(); ++c)
-      if (!index_col || c != *index_col) vals[r].emplace_back(csv.header[c], csv.columns[c][r]);
+      if ((!index_col || c != *index_col) && find_column(csv.header[c]) != nullptr)
+        vals[r].emplace_back(csv.header[c], csv.columns[c][r]);
   }
   detail::check_rows(path, idx, vals, t, bad);
   return t;

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// \file Running the runs of a sweep: one hydraulic_fracture process per run
-/// (`EXE --scenario scenario.toml --out out --checkpoint-every E --quiet [options]`, and
-/// `--restart out/checkpoint.hfdem` when an earlier attempt left one; `--overwrite` when it left
-/// an out/ folder without a checkpoint), with the run's lock held and its manifest kept; and a
+/// (`EXE --scenario scenario.toml --out out --checkpoint-every E --quiet [options]` in the run
+/// folder, and `--restart out/checkpoint.hfdem` when an earlier attempt left one; `--overwrite`
+/// when it left an out/ folder without a checkpoint), with the run's lock held and its
+/// manifest kept; and a
 /// local pool of N such processes (`run --all -j N`), one OpenMP thread each.
 /// The child gets PR_SET_PDEATHSIG = SIGKILL: a killed sweep takes its runs with it, so the
 /// next `run` finds no orphan still writing a run folder (Linux).
@@ -52,17 +53,19 @@ struct active_run {
 /// What start_run() found.
 enum class start_result { started, finished_before, locked };
 
-inline std::vector<std::string> child_command(const sweep_setup& s, const run_paths& r, bool restart, bool overwrite) {
-  std::vector<std::string> cmd = {s.exe, "--scenario", r.scenario().string(), "--out", r.out().string(),
-                                  "--checkpoint-every", s.checkpoint_every, "--quiet"};
+/// The command of one attempt, run in the run folder: paths relative to it, so the outputs
+/// (summary.json names its scenario file) do not depend on where the sweep folder is.
+inline std::vector<std::string> child_command(const sweep_setup& s, bool restart, bool overwrite) {
+  std::vector<std::string> cmd = {s.exe, "--scenario", "scenario.toml", "--out", "out", "--checkpoint-every",
+                                  s.checkpoint_every, "--quiet"};
   cmd.insert(cmd.end(), s.hf_args.begin(), s.hf_args.end());
-  if (restart) cmd.insert(cmd.end(), {"--restart", r.checkpoint().string()});
+  if (restart) cmd.insert(cmd.end(), {"--restart", "out/checkpoint.hfdem"});
   if (overwrite) cmd.push_back("--overwrite");
   return cmd;
 }
 
-/// Forks and execs `cmd` with stdout and stderr appended to `log`.
-inline pid_t spawn(const std::vector<std::string>& cmd, const fs::path& log, bool one_thread) {
+/// Forks and execs `cmd` in folder `dir` with stdout and stderr appended to `log`.
+inline pid_t spawn(const std::vector<std::string>& cmd, const fs::path& dir, const fs::path& log, bool one_thread) {
   std::vector<char*> argv;
   for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -79,6 +82,7 @@ inline pid_t spawn(const std::vector<std::string>& cmd, const fs::path& log, boo
       ::dup2(fd, 2);
       ::close(fd);
     }
+    if (::chdir(dir.c_str()) != 0) ::_exit(127);
     if (one_thread) {
       ::setenv("OMP_NUM_THREADS", "1", 1);
       ::setenv("OMP_WAIT_POLICY", "passive", 1);
@@ -93,7 +97,7 @@ inline pid_t spawn(const std::vector<std::string>& cmd, const fs::path& log, boo
 /// Takes the run's lock, writes its scenario (or checks the one there), its manifest with a new
 /// attempt, and starts hydraulic_fracture. A finished run is left as it is.
 inline start_result start_run(const sweep_setup& s, const run_row& row, const std::string& scenario, const json& scenario_json,
-                              std::int64_t seed, active_run& a) {
+                              std::uint64_t seed, active_run& a) {
   a.row = &row;
   a.paths = run_paths(s.dir, row.index);
   const run_paths& r = a.paths;
@@ -112,7 +116,7 @@ inline start_result start_run(const sweep_setup& s, const run_row& row, const st
   }
   const bool restart = fs::exists(r.checkpoint(), ec);
   const bool overwrite = !restart && fs::exists(r.out(), ec) && !fs::is_empty(r.out(), ec);
-  const auto cmd = child_command(s, r, restart, overwrite);
+  const auto cmd = child_command(s, restart, overwrite);
   json m = read_json_if(r.manifest()).value_or(json::object());
   if (m.empty()) {
     m["index"] = row.index;
@@ -153,7 +157,7 @@ inline start_result start_run(const sweep_setup& s, const run_row& row, const st
   }
   a.manifest = std::move(m);
   a.t0 = std::chrono::steady_clock::now();
-  a.pid = spawn(cmd, r.log(), s.one_thread);
+  a.pid = spawn(cmd, r.dir, fs::absolute(r.log()), s.one_thread);
   return start_result::started;
 }
 

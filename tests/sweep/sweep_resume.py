@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""The sweep survives SIGKILL and recomputes nothing finished (issue 21 items 2, 3; docs/sweep.md).
+
+  sweep_resume.py --sweep SWEEP --exe HYDRAULIC_FRACTURE --work DIR --table T --base B -- HF OPTIONS
+
+1. A: `sweep run --all -j 1` uninterrupted, then `collect --no-figures`.
+2. B: the same sweep, SIGKILLed (the sweep process) once run 1 is done and run 2 has written
+   a checkpoint; no hydraulic_fracture of B outlives it (PR_SET_PDEATHSIG); `status` then says
+   1 finished, run 2 interrupted; `run --all` again resumes: run 1 is not recomputed (its
+   manifest and summary.json are byte-identical, one attempt), run 2 continues from its own
+   checkpoint (a second attempt with --restart), run 3 runs once. B's results.json equals A's
+   (but the wall times and attempt counts), and every output file of every run equals A's
+   (tests/restart/kill_and_restart.py compare_dirs: CSV byte for byte, JSON by value without
+   wall_time*).
+3. C: `sweep run` without --index in a Slurm array task (SLURM_ARRAY_TASK_ID=3) runs index 3
+   only, its manifest records the task, and its summary equals A's run 3.
+4. Two processes on one index: while one `sweep run --index 1` of folder D runs, a second is
+   refused (exit 4, naming the run's lock and "another process") and the first ends with 0;
+   `run --index 1` again afterwards says it finished before and recomputes nothing.
+Exit status 0 when all holds.
+"""
+import argparse
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "restart"))
+import kill_and_restart as kr  # noqa: E402
+
+check = kr.check
+
+
+def sweep(o, *args, env=None, wait=True):
+    cmd = [o.sweep] + list(args)
+    print("+ " + " ".join(cmd), flush=True)
+    e = dict(os.environ)
+    e.pop("SLURM_ARRAY_TASK_ID", None)
+    e.update(env or {})
+    if not wait:
+        return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=e)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=e)
+    if p.returncode != 0:
+        print(p.stdout + p.stderr, flush=True)
+    return p
+
+
+def run_args(o, out):
+    return ["run", "--table", o.table, "--base", o.base, "--out", out, "--hydraulic-fracture", o.exe,
+            "--checkpoint-every", o.every, "--quiet"]
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def results(path):
+    with open(path) as f:
+        r = json.load(f)
+    for run in r["runs"]:
+        for k in ("wall_time_s", "attempts"):
+            run.pop(k, None)
+    r["sweep"].pop("folder", None)
+    return r
+
+
+def children_of(pid):
+    """Processes whose parent is pid (Linux /proc)."""
+    kids = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open("/proc/%s/stat" % d) as f:
+                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
+                        kids.append(int(d))
+            except (OSError, IndexError, ValueError):
+                pass
+    return kids
+
+
+def alive(pid):
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for k in ("sweep", "exe", "work", "table", "base"):
+        ap.add_argument("--" + k, required=True)
+    ap.add_argument("--every", default="20")
+    ap.add_argument("hf", nargs=argparse.REMAINDER)
+    o = ap.parse_args()
+    hf = [x for x in o.hf if x != "--"]
+    shutil.rmtree(o.work, ignore_errors=True)
+    os.makedirs(o.work)
+    A, B, C, D = (os.path.join(o.work, x) for x in "ABCD")
+
+    # 1. the uninterrupted sweep
+    p = sweep(o, *run_args(o, A), "--all", "-j", "1", "--", *hf)
+    check(p.returncode == 0, "uninterrupted sweep A ends with status 0 (%d)" % p.returncode)
+    p = sweep(o, "collect", "--out", A, "--no-figures")
+    check(p.returncode == 0, "collect A")
+    ra = results(os.path.join(A, "results.json"))
+    check(all(r["state"] == "done" for r in ra["runs"]) and len(ra["runs"]) == 3, "A: 3 runs done")
+
+    # 2. killed once run 1 is done and run 2 has a checkpoint, then resumed
+    proc = sweep(o, *run_args(o, B), "--all", "-j", "1", "--", *hf, wait=False)
+    done1 = os.path.join(B, "runs", "0001", "done")
+    ck2 = os.path.join(B, "runs", "0002", "out", "checkpoint.hfdem")
+    t0 = time.monotonic()
+    while not (os.path.exists(done1) and os.path.exists(ck2)) and proc.poll() is None and time.monotonic() - t0 < 300:
+        time.sleep(0.01)
+    kids = children_of(proc.pid)
+    killed = proc.poll() is None
+    if killed:
+        proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    check(killed and proc.returncode == -signal.SIGKILL, "sweep B killed by SIGKILL while run 2 ran (status %s)" % proc.returncode)
+    time.sleep(0.3)
+    check(kids and not any(alive(k) for k in kids), "no hydraulic_fracture of B outlives the sweep (%s)" % kids)
+    check(not os.path.exists(os.path.join(B, "runs", "0002", "done")), "run 2 unfinished at the kill")
+    st = sweep(o, "status", "--out", B)
+    check(st.returncode == 0 and "1/3 finished" in st.stdout and "0002 interrupted" in st.stdout,
+          "status after the kill: 1/3 finished, run 2 interrupted: %s" % st.stdout.strip().replace("\n", " | "))
+    m1 = read(os.path.join(B, "runs", "0001", "manifest.json"))
+    s1 = read(os.path.join(B, "runs", "0001", "out", "summary.json"))
+    p = sweep(o, *run_args(o, B), "--all", "-j", "1", "--", *hf)
+    check(p.returncode == 0, "resumed sweep B ends with status 0 (%d)" % p.returncode)
+    check(read(os.path.join(B, "runs", "0001", "manifest.json")) == m1 and
+          read(os.path.join(B, "runs", "0001", "out", "summary.json")) == s1,
+          "run 1 (finished before the kill) not recomputed: manifest and summary.json unchanged")
+    with open(os.path.join(B, "runs", "0001", "manifest.json")) as f:
+        check(len(json.load(f)["attempts"]) == 1, "run 1: one attempt")
+    with open(os.path.join(B, "runs", "0002", "manifest.json")) as f:
+        att = json.load(f)["attempts"]
+    check(len(att) == 2 and att[0]["signal"] == signal.SIGKILL and att[1]["restart_from_checkpoint"] and
+          "--restart" in att[1]["command"] and att[1]["exit_status"] == 0,
+          "run 2: killed attempt, then continued from its checkpoint (%s)" %
+          [(a.get("signal"), a.get("exit_status"), a.get("restart_from_checkpoint")) for a in att])
+    with open(os.path.join(B, "runs", "0003", "manifest.json")) as f:
+        check(len(json.load(f)["attempts"]) == 1, "run 3: one attempt")
+    p = sweep(o, "collect", "--out", B, "--no-figures")
+    rb = results(os.path.join(B, "results.json"))
+    check(ra == rb, "results.json of the killed and resumed sweep equals the uninterrupted one's")
+    for k in ("0001", "0002", "0003"):
+        kr.compare_dirs(os.path.join(A, "runs", k, "out"), os.path.join(B, "runs", k, "out"))
+    t_before = os.path.getmtime(os.path.join(B, "runs", "0003", "done"))
+    p = sweep(o, *run_args(o, B), "--all", "-j", "2", "--", *hf)
+    check(p.returncode == 0 and os.path.getmtime(os.path.join(B, "runs", "0003", "done")) == t_before,
+          "a third `run --all` on the finished sweep recomputes nothing")
+
+    # 3. the Slurm array variable selects the run
+    p = sweep(o, *run_args(o, C), "--", *hf, env={"SLURM_ARRAY_TASK_ID": "3", "SLURM_ARRAY_JOB_ID": "4242"})
+    runs = sorted(os.listdir(os.path.join(C, "runs"))) if os.path.isdir(os.path.join(C, "runs")) else []
+    check(p.returncode == 0 and runs == ["0003"], "SLURM_ARRAY_TASK_ID=3: run 3 only (%s, status %d)" % (runs, p.returncode))
+    with open(os.path.join(C, "runs", "0003", "manifest.json")) as f:
+        m = json.load(f)
+    check(m["attempts"][0]["slurm"] == {"SLURM_ARRAY_JOB_ID": "4242", "SLURM_ARRAY_TASK_ID": "3"},
+          "the manifest records the array task: %s" % m["attempts"][0]["slurm"])
+    for k in ("scenario", "seed", "git_commit", "library_version", "compiler", "host", "start_utc", "end_utc", "exit_status"):
+        check(k in m, "manifest has '%s'" % k)
+    kr.compare_dirs(os.path.join(A, "runs", "0003", "out"), os.path.join(C, "runs", "0003", "out"))
+    p = sweep(o, *run_args(o, C), "--", *hf, env={"SLURM_ARRAY_TASK_ID": "x7"})
+    check(p.returncode == 2 and "SLURM_ARRAY_TASK_ID" in p.stderr, "SLURM_ARRAY_TASK_ID=x7 refused (exit %d)" % p.returncode)
+
+    # 4. two processes, one index
+    first = sweep(o, *run_args(o, D), "--index", "1", "--", *hf, wait=False)
+    lock = os.path.join(D, "runs", "0001", ".hfdem.lock")
+    t0 = time.monotonic()
+    while not os.path.exists(os.path.join(D, "runs", "0001", "log.txt")) and first.poll() is None and time.monotonic() - t0 < 60:
+        time.sleep(0.01)
+    second = sweep(o, *run_args(o, D), "--index", "1", "--", *hf)
+    running = first.poll() is None
+    out, err = first.communicate()
+    check(running and second.returncode == 4 and ".hfdem.lock" in second.stderr and "another process" in second.stderr,
+          "a second process on index 1 is refused while the first runs (exit %d): %s" %
+          (second.returncode, " ".join(second.stderr.split())[-200:]))
+    check(first.returncode == 0, "the first process ends with 0 (%d)" % first.returncode)
+    check(not os.path.exists(lock), "no lock file left")
+    again = sweep(o, *run_args(o, D), "--index", "1", "--", *hf)
+    check(again.returncode == 0 and "finished before" in again.stdout, "run --index 1 again: finished before, nothing recomputed")
+
+    print("sweep_resume: " + ("all checks hold" if not kr.failures else "%d checks failed" % len(kr.failures)))
+    return 1 if kr.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
