@@ -269,7 +269,10 @@ int main(int argc, char** argv) {
       std::printf(",seed\n");
       for (std::size_t k = 0; k < p.table.rows.size(); ++k) {
         std::printf("%llu", (unsigned long long)p.table.rows[k].index);
-        for (const auto& [c, v] : p.table.rows[k].values) std::printf(",%s", hfdem::detail::format_value(v).c_str());
+        for (const auto& c : p.table.columns) {  // empty: the base scenario's value
+          const auto v = p.table.rows[k].value(c);
+          std::printf(",%s", v ? hfdem::detail::format_value(*v).c_str() : "");
+        }
         std::printf(",%llu\n", (unsigned long long)p.seed[k]);
       }
       return 0;

@@ -40,6 +40,7 @@ def sweep(o, *args, env=None, wait=True):
     print("+ " + " ".join(cmd), flush=True)
     e = dict(os.environ)
     e.pop("SLURM_ARRAY_TASK_ID", None)
+    e["HFDEM_PYTHON"] = "/bin/false"  # no pictures: the comparison skips them, and they cost seconds
     e.update(env or {})
     if not wait:
         return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=e)
