@@ -128,6 +128,9 @@ inline start_result start_run(const sweep_setup& s, const run_row& row, const st
     m["scenario"] = scenario_json;
     m["attempts"] = json::array();
   }
+  // an attempt without an end: the process that ran it was killed with its hydraulic_fracture
+  for (auto& x : m["attempts"])
+    if (x["end_utc"].is_null()) x["end_unrecorded"] = true;
   for (const auto& [k, v] : s.provenance.items()) m[k] = v;
   const auto now = std::chrono::system_clock::now();
   json att = json::object();

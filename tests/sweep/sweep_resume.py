@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 """The sweep survives SIGKILL and recomputes nothing finished (issue 21 items 2, 3; docs/sweep.md).
 
-  sweep_resume.py --sweep SWEEP --exe HYDRAULIC_FRACTURE --work DIR --table T --base B -- HF OPTIONS
+  sweep_resume.py --sweep SWEEP --exe HYDRAULIC_FRACTURE --sbatch tools/sweep.sbatch --work DIR
+                  --table T --base B [--every N] [--parallel PATH] -- HF OPTIONS
 
 1. A: `sweep run --all -j 1` uninterrupted, then `collect --no-figures`.
 2. B: the same sweep, SIGKILLed (the sweep process) once run 1 is done and run 2 has written
@@ -13,11 +14,14 @@
    (but the wall times and attempt counts), and every output file of every run equals A's
    (tests/restart/kill_and_restart.py compare_dirs: CSV byte for byte, JSON by value without
    wall_time*).
-3. C: `sweep run` without --index in a Slurm array task (SLURM_ARRAY_TASK_ID=3) runs index 3
-   only, its manifest records the task, and its summary equals A's run 3.
+3. C: tools/sweep.sbatch run as a Slurm array task would run it (SLURM_ARRAY_TASK_ID=3; no
+   --index) runs index 3 only, its manifest records the task, and its outputs equal A's run 3;
+   a SLURM_ARRAY_TASK_ID that is not a whole number is refused (exit 2).
 4. Two processes on one index: while one `sweep run --index 1` of folder D runs, a second is
    refused (exit 4, naming the run's lock and "another process") and the first ends with 0;
    `run --index 1` again afterwards says it finished before and recomputes nothing.
+5. (--parallel PATH) docs/sweep.md's GNU parallel command over `run --index {}` (-j 2): every
+   run's outputs equal A's; the same command again recomputes nothing.
 Exit status 0 when all holds.
 """
 import argparse
@@ -94,15 +98,16 @@ def alive(pid):
 
 def main():
     ap = argparse.ArgumentParser()
-    for k in ("sweep", "exe", "work", "table", "base"):
+    for k in ("sweep", "exe", "work", "table", "base", "sbatch"):
         ap.add_argument("--" + k, required=True)
+    ap.add_argument("--parallel", help="GNU parallel: also run the documented `parallel --joblog --resume` form")
     ap.add_argument("--every", default="20")
     ap.add_argument("hf", nargs=argparse.REMAINDER)
     o = ap.parse_args()
     hf = [x for x in o.hf if x != "--"]
     shutil.rmtree(o.work, ignore_errors=True)
     os.makedirs(o.work)
-    A, B, C, D = (os.path.join(o.work, x) for x in "ABCD")
+    A, B, C, D, E = (os.path.join(o.work, x) for x in "ABCDE")
 
     # 1. the uninterrupted sweep
     p = sweep(o, *run_args(o, A), "--all", "-j", "1", "--", *hf)
@@ -142,10 +147,10 @@ def main():
         check(len(json.load(f)["attempts"]) == 1, "run 1: one attempt")
     with open(os.path.join(B, "runs", "0002", "manifest.json")) as f:
         att = json.load(f)["attempts"]
-    check(len(att) == 2 and att[0]["signal"] == signal.SIGKILL and att[1]["restart_from_checkpoint"] and
+    check(len(att) == 2 and att[0]["end_utc"] is None and att[0].get("end_unrecorded") and att[1]["restart_from_checkpoint"] and
           "--restart" in att[1]["command"] and att[1]["exit_status"] == 0,
           "run 2: killed attempt, then continued from its checkpoint (%s)" %
-          [(a.get("signal"), a.get("exit_status"), a.get("restart_from_checkpoint")) for a in att])
+          [(a.get("end_utc"), a.get("exit_status"), a.get("restart_from_checkpoint")) for a in att])
     with open(os.path.join(B, "runs", "0003", "manifest.json")) as f:
         check(len(json.load(f)["attempts"]) == 1, "run 3: one attempt")
     p = sweep(o, "collect", "--out", B, "--no-figures")
@@ -158,10 +163,14 @@ def main():
     check(p.returncode == 0 and os.path.getmtime(os.path.join(B, "runs", "0003", "done")) == t_before,
           "a third `run --all` on the finished sweep recomputes nothing")
 
-    # 3. the Slurm array variable selects the run
-    p = sweep(o, *run_args(o, C), "--", *hf, env={"SLURM_ARRAY_TASK_ID": "3", "SLURM_ARRAY_JOB_ID": "4242"})
+    # 3. the Slurm array variable selects the run: tools/sweep.sbatch as a Slurm task would run it
+    e = dict(os.environ, SLURM_ARRAY_TASK_ID="3", SLURM_ARRAY_JOB_ID="4242", HFDEM_SWEEP=o.sweep, HFDEM_PYTHON="/bin/false")
+    cmd = ["bash", o.sbatch, o.table, o.base, C] + run_args(o, C)[7:] + ["--"] + hf
+    print("+ " + " ".join(cmd), flush=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=e)
     runs = sorted(os.listdir(os.path.join(C, "runs"))) if os.path.isdir(os.path.join(C, "runs")) else []
-    check(p.returncode == 0 and runs == ["0003"], "SLURM_ARRAY_TASK_ID=3: run 3 only (%s, status %d)" % (runs, p.returncode))
+    check(p.returncode == 0 and runs == ["0003"], "tools/sweep.sbatch with SLURM_ARRAY_TASK_ID=3: run 3 only (%s, status %d)" %
+          (runs, p.returncode))
     with open(os.path.join(C, "runs", "0003", "manifest.json")) as f:
         m = json.load(f)
     check(m["attempts"][0]["slurm"] == {"SLURM_ARRAY_JOB_ID": "4242", "SLURM_ARRAY_TASK_ID": "3"},
@@ -188,6 +197,23 @@ def main():
     check(not os.path.exists(lock), "no lock file left")
     again = sweep(o, *run_args(o, D), "--index", "1", "--", *hf)
     check(again.returncode == 0 and "finished before" in again.stdout, "run --index 1 again: finished before, nothing recomputed")
+
+    # 5. the GNU parallel form of docs/sweep.md, twice: the second recomputes nothing
+    if o.parallel:
+        q = lambda a: "'" + a.replace("'", "'\\''") + "'"  # noqa: E731
+        listing = "%s list --table %s --base %s | tail -n +2 | cut -d, -f1" % (q(o.sweep), q(o.table), q(o.base))
+        job = " ".join(q(a) for a in [o.sweep] + run_args(o, E) + ["--index", "{}", "--"] + hf)
+        cmd = "mkdir -p %s && %s | %s --joblog %s --resume -j 2 %s" % (q(E), listing, q(o.parallel), q(os.path.join(E, "joblog")), job)
+        env = dict(os.environ, OMP_NUM_THREADS="1", HFDEM_PYTHON="/bin/false")
+        print("+ " + cmd, flush=True)
+        p = subprocess.run(cmd, shell=True, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        check(p.returncode == 0, "GNU parallel over `run --index {}` ends with 0 (%d) %s" % (p.returncode, p.stderr[-300:]))
+        for k in ("0001", "0002", "0003"):
+            kr.compare_dirs(os.path.join(A, "runs", k, "out"), os.path.join(E, "runs", k, "out"))
+        stamp = [os.path.getmtime(os.path.join(E, "runs", k, "done")) for k in ("0001", "0002", "0003")]
+        p = subprocess.run(cmd, shell=True, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        check(p.returncode == 0 and stamp == [os.path.getmtime(os.path.join(E, "runs", k, "done")) for k in ("0001", "0002", "0003")],
+              "the same parallel command again (--resume) recomputes nothing")
 
     print("sweep_resume: " + ("all checks hold" if not kr.failures else "%d checks failed" % len(kr.failures)))
     return 1 if kr.failures else 0

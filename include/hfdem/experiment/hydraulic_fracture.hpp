@@ -631,6 +631,7 @@ class hydraulic_fracture {
       flow_ = std::make_unique<coupling>(sim_, r);
       apply_injection_compliance();
       load_state(r);
+      flow_->set_law_params(law_);  // per_joint_set's parameters are not in the coupling's sections
       extra(r);
     });
     built_ = true;

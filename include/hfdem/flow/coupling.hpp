@@ -245,6 +245,14 @@ class coupled_flow {
 
   coupled_flow(const coupled_flow&) = delete;
   coupled_flow& operator=(const coupled_flow&) = delete;
+
+  /// Replaces the aperture-law parameters (validated). A checkpoint stores them only when they
+  /// are trivially copyable (save()); the owner of a law with other parameters (a vector, e.g.
+  /// per_joint_set) restores them itself and sets them here after the load.
+  void set_law_params(const law_params& lp) {
+    lp.validate();
+    lp_ = lp;
+  }
   ~coupled_flow() {
     if (sim_.event_clock == &flow_time_) sim_.event_clock = nullptr;
   }
