@@ -197,6 +197,10 @@ inline int finish_run(active_run& a, int ws) {
     d["exit_status"] = status;
     d["end_utc"] = end;
     write_json(a.paths.done(), d);  // last: the run is over
+    // a finished run is never continued: its checkpoints (whole simulation states) only take room
+    std::error_code ec;
+    fs::remove(a.paths.checkpoint(), ec);
+    fs::remove(hfdem::io::previous_path(a.paths.checkpoint().string()), ec);
   }
   a.lock.reset();
   return status;

@@ -7,7 +7,11 @@
 2. every bad table below is refused by `validate` (exit 2) with the row and the column (or
    header / key) named in stderr, and `run --all` on it exits 2 before anything runs (no run
    folder made);
-3. a TOML grid (cartesian product, b fastest) lists exactly rows 1-27 of table 7-2, with the
+3. bad arguments (a zero -j, a negative or unknown --index, --index with --all, a bad
+   --checkpoint-every, a missing executable, no index outside Slurm, a folder without a sweep,
+   a table that is neither CSV nor TOML, a missing base, an unknown subcommand) exit 2 naming the
+   flag, and nothing runs;
+4. a TOML grid (cartesian product, b fastest) lists exactly rows 1-27 of table 7-2, with the
    indices 1..27; an explicit [[run]] list lists its rows.
 Exit status 0 when all holds.
 """
@@ -83,6 +87,27 @@ def main():
         p = sweep("run", "--table", path, "--base", o.base, "--out", out, "--all")
         check(p.returncode == 2 and not os.path.exists(os.path.join(out, "runs")),
               "%s: run --all exits 2 before anything runs (exit %d)" % (name, p.returncode))
+
+    # bad arguments: exit 2, the flag named, nothing written
+    out = os.path.join(o.work, "args_out")
+    common = ["--table", o.table, "--base", o.base, "--out", out]
+    for args, flag in ((["run"] + common + ["--all", "-j", "0"], "--jobs"),
+                       (["run"] + common + ["--index", "-1"], "--index"),
+                       (["run"] + common + ["--index", "1", "--all"], "--all"),
+                       (["run"] + common + ["--all", "--checkpoint-every", "-3"], "--checkpoint-every"),
+                       (["run"] + common + ["--all", "--hydraulic-fracture", "/nonexistent/hf"], "--hydraulic-fracture"),
+                       (["run"] + common + ["--index", "70"], "--index"),
+                       (["run"] + common, "--index"),
+                       (["status", "--out", os.path.join(o.work, "no_sweep")], "--out"),
+                       (["collect", "--out", os.path.join(o.work, "no_sweep")], "--out"),
+                       (["run", "--table", os.path.join(o.work, "t.txt"), "--base", o.base, "--out", out, "--all"], "--table"),
+                       (["validate", "--table", o.table, "--base", "/nonexistent/base.toml"], "--base"),
+                       (["nosuch"], "subcommand")):
+        p = sweep(*args)
+        check(p.returncode == 2 and flag in p.stderr and not os.path.exists(os.path.join(out, "runs")),
+              "sweep %s: exit %d (want 2), names %s, nothing run: %s" %
+              (" ".join(a.replace(o.work, "WORK") for a in args[:1] + args[7:]), p.returncode, flag,
+               " ".join(p.stderr.split())[-200:]))
 
     grid = os.path.join(o.work, "grid.toml")
     with open(grid, "w") as f:
