@@ -245,14 +245,6 @@ class coupled_flow {
 
   coupled_flow(const coupled_flow&) = delete;
   coupled_flow& operator=(const coupled_flow&) = delete;
-
-  /// Replaces the aperture-law parameters (validated). A checkpoint stores them only when they
-  /// are trivially copyable (save()); the owner of a law with other parameters (a vector, e.g.
-  /// per_joint_set) restores them itself and sets them here after the load.
-  void set_law_params(const law_params& lp) {
-    lp.validate();
-    lp_ = lp;
-  }
   ~coupled_flow() {
     if (sim_.event_clock == &flow_time_) sim_.event_clock = nullptr;
   }
@@ -493,6 +485,14 @@ class coupled_flow {
   }
 
   // ---- checkpoint / restart (issue 3 item 5) ---------------------------------------------
+
+  /// Law parameters that are not trivially copyable (e.g. per_joint_set's per-set apertures)
+  /// are not in the coupling's sections: the owner restores them with set_law_params after
+  /// restore mode (hydraulic_fracture does). Checked before they replace the current ones.
+  void set_law_params(const law_params& lp) {
+    lp.validate();
+    lp_ = lp;
+  }
 
   /// \brief Adds the coupling's sections ("flow.*") to a checkpoint: parameters, law
   /// parameters, schedule, the inputs the network was built from (edge list, edge sources,
