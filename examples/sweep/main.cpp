@@ -67,7 +67,7 @@ prepared prepare(const std::string& table_path, const std::string& base_path, co
   for (const auto& row : p.table.rows) {
     try {
       const auto s = sweep::run_scenario(base, base_path, row);
-      p.scenario_text.push_back(sweep::run_scenario_text(s, row, table_path, base_path));
+      p.scenario_text.push_back(sweep::run_scenario_text(s, row));
       p.scenario_json.push_back(sweep::scenario_json(p.scenario_text.back()));
       p.seed.push_back(sweep::scenario_seed(s));
       sweep::check_run_scenario(s, hf_args);

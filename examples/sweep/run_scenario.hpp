@@ -113,11 +113,11 @@ inline hfdem::examples::scenario run_scenario(const hfdem::examples::scenario& b
 }
 
 /// The scenario file of one run: scenario_toml (scenario_file.hpp) under a comment naming the
-/// run, the table and the base; checked by reading it back (parse_scenario) as
-/// hydraulic_fracture will.
-inline std::string run_scenario_text(const hfdem::examples::scenario& s, const run_row& row, const std::string& table,
-                                     const std::string& base) {
-  std::string comment = "sweep run " + std::to_string(row.index) + " of table '" + table + "', base '" + base + "':";
+/// run and its values; checked by reading it back (parse_scenario) as hydraulic_fracture will.
+/// No paths in the file: a sweep resumed from another working directory makes the same text
+/// (sweep.json names the table and the base).
+inline std::string run_scenario_text(const hfdem::examples::scenario& s, const run_row& row) {
+  std::string comment = "sweep run " + std::to_string(row.index) + ":";
   for (const auto& [k, v] : row.values) comment += " " + k + " = " + hfdem::detail::format_value(v);
   const std::string text = hfdem::examples::scenario_toml(s, comment);
   if (!(hfdem::examples::parse_scenario(text, "run " + std::to_string(row.index)) == s))
