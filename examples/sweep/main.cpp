@@ -11,7 +11,9 @@
 //   sweep status   --out DIR
 //   sweep collect  --out DIR [--no-figures]
 //
-// The table (run_table.hpp): CSV like SPEC's sweep-7-2.csv or a TOML grid; every run's
+// examples/sweep/sweep-7-2.csv is the study's table 7-2 (the 69 runs of its chapter 7
+// sensitivity study) as SPEC.md §6 gives it (shared/reference/sweep-7-2.csv), unchanged.
+// The table (run_table.hpp): CSV like that one or a TOML grid; every run's
 // scenario is the base scenario with the row's values (run_scenario.hpp). Folders, manifest,
 // done marker and lock: run_folder.hpp, runner.hpp. Results: collect.hpp and
 // tools/sweep_plots.py (figure grid on common axes 0-31 MPa, 0-5000 s; class counts per
@@ -197,7 +199,7 @@ void clear_run(const sweep::run_paths& r) {
   for (const auto& p : {r.done(), r.manifest(), r.scenario(), r.log(), r.out()}) fs::remove_all(p, ec);
 }
 
-/// The hydraulic_fracture next to this program (build tree: build/examples/; install: bin/).
+/// The hydraulic_fracture next to this program (build/examples/, or wherever both are copied).
 std::string default_exe() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
