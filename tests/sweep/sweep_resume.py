@@ -5,7 +5,9 @@
   sweep_resume.py --sweep SWEEP --exe HYDRAULIC_FRACTURE --sbatch tools/sweep.sbatch --work DIR
                   --table T --base B [--every N] [--parallel PATH] -- HF OPTIONS
 
-1. A: `sweep run --all -j 1` uninterrupted, then `collect --no-figures`.
+1. A: `sweep run --all -j 1` uninterrupted, then `collect`: results.csv has a row per run with
+   both wings' classes, results.json two wings per run; with matplotlib, the figures exist,
+   grid.png is 3 panels in a row, class_counts.csv counts the 6 wings over the 3 values of b.
 2. B: the same sweep, SIGKILLed (the sweep process) once run 1 is done and run 2 has written
    a checkpoint; no hydraulic_fracture of B outlives it (PR_SET_PDEATHSIG); `status` then says
    1 finished, run 2 interrupted; `run --all` again resumes: run 1 is not recomputed (its
@@ -25,10 +27,12 @@
 Exit status 0 when all holds.
 """
 import argparse
+import csv
 import json
 import os
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import time
@@ -116,6 +120,29 @@ def main():
     check(p.returncode == 0, "collect A")
     ra = results(os.path.join(A, "results.json"))
     check(all(r["state"] == "done" for r in ra["runs"]) and len(ra["runs"]) == 3, "A: 3 runs done")
+    with open(os.path.join(A, "results.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == 3 and [r["b_cm"] for r in rows] == ["1.8", "2.2", "2.6"] and
+          all(r["wing1_class"] and r["wing2_class"] and r["breakdown_pressure_MPa"] for r in rows),
+          "results.csv: one row per run with b_cm, both wings' classes and the breakdown pressure")
+    with open(os.path.join(A, "results.json")) as f:
+        wings = [w["class"] for r in json.load(f)["runs"] for w in r["wings"]]
+    check(len(wings) == 6, "results.json: two wings per run (%s)" % wings)
+    # the figures, when the interpreter the sweep was built with has matplotlib
+    e = {k: v for k, v in os.environ.items() if k != "HFDEM_PYTHON"}
+    p = subprocess.run([o.sweep, "collect", "--out", A], env=e, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if "figures skipped" not in p.stderr:
+        fig = os.path.join(A, "figures")
+        check(p.returncode == 0 and all(os.path.exists(os.path.join(fig, n))
+                                        for n in ("grid.png", "classes.png", "rebound.png", "class_counts.csv")),
+              "collect writes grid.png, classes.png, rebound.png, class_counts.csv (exit %d)" % p.returncode)
+        with open(os.path.join(fig, "grid.png"), "rb") as f:
+            head = f.read(24)
+        check(struct.unpack(">II", head[16:24]) == (960, 340), "grid.png: 3 panels of 320 x 340 px in one row")
+        with open(os.path.join(fig, "class_counts.csv")) as f:
+            cc = [r for r in csv.DictReader(f) if r["parameter"] == "b_cm"]
+        check(sum(int(r["wings"]) for r in cc) == 6 and sorted({r["value"] for r in cc}) == ["1.8", "2.2", "2.6"],
+              "class_counts.csv: the 6 wings counted over the 3 values of b")
 
     # 2. killed once run 1 is done and run 2 has a checkpoint, then resumed
     proc = sweep(o, *run_args(o, B), "--all", "-j", "1", "--", *hf, wait=False)
