@@ -2,7 +2,7 @@
 // calibrate_permeability (issue 4 item 7; MODEL.md §8.9): find the aperture parameters (w0, F0,
 // m_w of the residual-closure law, MODEL.md §8.3) that give a bonded, confined specimen the
 // target permeability, measured by a simulated steady-state permeameter
-// (experiment/permeameter.hpp: left reservoir at P, right at 0, top and bottom sealed, Darcy).
+// (lab/permeameter.hpp: left reservoir at P, right at 0, top and bottom sealed, Darcy).
 //
 //   build/examples/calibrate_permeability --material mortar --target-md 0.02 --out DIR
 //       [--sample NAME] [--side m] [--rmin m | --resolution coarse|spec] [--sigma-x Pa] [--sigma-y Pa] [--seed N]
@@ -18,7 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include <hfdem/experiment/hf_specimen.hpp>
-#include <hfdem/experiment/permeameter.hpp>
+#include <hfdem/lab/permeameter.hpp>
 #include <hfdem/io/atomic_file.hpp>
 
 #include <chrono>

@@ -5,7 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <hfdem/experiment/hf_specimen.hpp>
-#include <hfdem/experiment/permeameter.hpp>
+#include <hfdem/lab/permeameter.hpp>
 #include <hfdem/flow/aperture/constant_aperture.hpp>
 #include <hfdem/flow/aperture/per_joint_set.hpp>
 #include <hfdem/flow/fracture_permeability.hpp>

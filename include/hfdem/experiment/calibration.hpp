@@ -17,11 +17,11 @@
 #pragma once
 #include <hfdem/analysis/macro_properties.hpp>
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/brazilian_test.hpp>
-#include <hfdem/experiment/direct_tension.hpp>
-#include <hfdem/experiment/history.hpp>
-#include <hfdem/experiment/uniaxial_test.hpp>
 #include <hfdem/io/checkpoint.hpp>
+#include <hfdem/lab/brazilian_test.hpp>
+#include <hfdem/lab/direct_tension.hpp>
+#include <hfdem/lab/history.hpp>
+#include <hfdem/lab/uniaxial_test.hpp>
 #include <hfdem/model/simulation.hpp>
 #include <hfdem/specimen/genesis.hpp>
 #include <hfdem/specimen/materials.hpp>

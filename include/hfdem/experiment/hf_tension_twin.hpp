@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file The specimen's own tensile strength for the classical breakdown criteria of a
 /// hydraulic-fracturing run (issue 19 item 5, MODEL.md §10.2): the direct-tension twin
-/// (experiment/direct_tension.hpp, through the calibration suite with only its tension test) on
+/// (lab/direct_tension.hpp, through the calibration suite with only its tension test) on
 /// the run's micro-parameters, at its smallest radius and packing seed, on the material's SPEC §2
 /// calibration specimen (width x height). Hubbert–Willis and Haimson–Fairhurst with this T say
 /// what the bonded-particle model itself predicts from the linear-elastic criteria, so the DEM

@@ -120,7 +120,7 @@
 #include <hfdem/core/error.hpp>
 #include <hfdem/experiment/hf_specimen.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
-#include <hfdem/experiment/permeameter.hpp>
+#include <hfdem/lab/permeameter.hpp>
 #include <hfdem/flow/aperture/per_class.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/flow/coupling.hpp>

@@ -27,8 +27,8 @@
 #include <hfdem/contact/smooth_joint.hpp>
 #include <hfdem/core/crack_log.hpp>
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/history.hpp>
-#include <hfdem/experiment/rig.hpp>
+#include <hfdem/lab/history.hpp>
+#include <hfdem/lab/rig.hpp>
 #include <hfdem/model/simulation.hpp>
 #include <hfdem/specimen/genesis.hpp>
 #include <hfdem/specimen/joints.hpp>

@@ -7,8 +7,8 @@
 /// continuous loading loop (resumable from a checkpoint, history.hpp loading_checkpoint).
 #pragma once
 #include <hfdem/boundary/servo.hpp>
-#include <hfdem/experiment/history.hpp>
 #include <hfdem/core/error.hpp>
+#include <hfdem/lab/history.hpp>
 #include <hfdem/model/simulation.hpp>
 #include <hfdem/specimen/genesis.hpp>
 #include <hfdem/specimen/vessel.hpp>
