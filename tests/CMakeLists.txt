@@ -21,7 +21,7 @@ target_compile_definitions(hfdem_test_pch PRIVATE
 # (docs/performance.md). Tests that compare thread counts set them explicitly.
 set(HFDEM_TEST_ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 
-foreach(folder core contact search integrate flow boundary specimen model io analysis lab)
+foreach(folder core contact search integrate flow boundary specimen model io analysis optimize lab)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(_srcs)
     add_executable(test_${folder} ${_srcs})

@@ -16,7 +16,7 @@
 /// 3. secant: Levenberg–Marquardt steps (trust region in coordinate units) on a local linear
 ///    model refitted after every evaluation from all evaluations so far (ridge regression pulled
 ///    towards the prior matrix, nearer evaluations weighted more), i.e. a multi-secant method.
-/// 4. nelder_mead: if the secant phase stalls, the Nelder–Mead simplex (analysis/nelder_mead.hpp)
+/// 4. nelder_mead: if the secant phase stalls, the Nelder–Mead simplex (optimize/nelder_mead.hpp)
 ///    on the objective, from the best point.
 /// The search stops as soon as every fitted property is within `search_fraction` x its
 /// tolerance, at the evaluation cap, or when the time budget leaves just the confirmation.
@@ -30,11 +30,11 @@
 /// runs the suite (run_calibration). Every evaluation is reported to an observer as it finishes;
 /// fit_log writes them to fit_iterations.csv.
 #pragma once
-#include <hfdem/analysis/nelder_mead.hpp>
 #include <hfdem/core/error.hpp>
 #include <hfdem/experiment/calibration.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
+#include <hfdem/optimize/nelder_mead.hpp>
 #include <hfdem/specimen/materials.hpp>
 
 #include <Eigen/Cholesky>
@@ -828,7 +828,7 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
                fit_iteration::secant);
   if (can_search()) {
     const std::size_t b = best_index();
-    analysis::nelder_mead_params nm;
+    optimize::nelder_mead_params nm;
     nm.max_evaluations = budget_left;
     nm.steps.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
@@ -839,7 +839,7 @@ fit_result fit_material(const specimen::material& start, const fit_params& p, Ev
     nm.initial_value = recs[b].objective;  // the start vertex is evaluated already
     nm.x_tolerance = 1e-3;
     nm.f_tolerance = 1e-3;
-    (void)analysis::nelder_mead([&](const std::vector<double>& x) { return evaluate_search(x, fit_iteration::nelder_mead); },
+    (void)optimize::nelder_mead([&](const std::vector<double>& x) { return evaluate_search(x, fit_iteration::nelder_mead); },
                                 recs[b].x, nm, [&] { return !can_search(); });
     if (!converged && reason.empty()) reason = "Nelder-Mead converged outside the tolerance";
   }

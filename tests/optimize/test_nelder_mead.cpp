@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Nelder–Mead minimiser (analysis/nelder_mead.hpp): known minima of Rosenbrock's function and of
+// Nelder–Mead minimiser (optimize/nelder_mead.hpp): known minima of Rosenbrock's function and of
 // quadratics, the box projection, the stop rules, bad settings.
 #include <doctest/doctest.h>
 
-#include <hfdem/analysis/nelder_mead.hpp>
+#include <hfdem/optimize/nelder_mead.hpp>
 
 #include "../support/invalid_input.hpp"
 
@@ -11,9 +11,9 @@
 #include <vector>
 
 using namespace hfdem;
-using analysis::nelder_mead;
-using analysis::nelder_mead_params;
-using analysis::nelder_mead_stop;
+using optimize::nelder_mead;
+using optimize::nelder_mead_params;
+using optimize::nelder_mead_stop;
 
 TEST_CASE("nelder_mead: Rosenbrock's valley from the classical start (-1.2, 1) ends at (1, 1)") {
   std::size_t calls = 0;

@@ -18,7 +18,7 @@
 
 #include <hfdem/core/error.hpp>
 
-namespace hfdem::analysis {
+namespace hfdem::optimize {
 
 /// Settings of nelder_mead().
 struct nelder_mead_params {
@@ -188,4 +188,4 @@ nelder_mead_result nelder_mead(F&& f, std::vector<double> x0, const nelder_mead_
   return out;
 }
 
-}  // namespace hfdem::analysis
+}  // namespace hfdem::optimize
