@@ -97,6 +97,14 @@ BAD = {
         (["--filling", "cement", "--seeds", "abc"], "--seeds"),
         (["--filling", "cement", "--no-such-flag"], "--no-such-flag"),
     ],
+    "compose_model": [
+        (["--rate", "-1"], "--rate"),
+        (["--rate", "inf"], "--rate"),
+        (["--time", "0"], "--time"),
+        (["--time", "1e3"], "--time"),
+        (["--time", "abc"], "--time"),
+        (["--no-such-flag"], "--no-such-flag"),
+    ],
 }
 
 # valid arguments that reach the output folder at once (the lock and emptiness checks)
@@ -109,6 +117,7 @@ VALID = {
     "flow_linear": ["--quiet"],
     "flow_radial": ["--quiet"],
     "lap_shear": ["--quiet", "--filling", "cement"],
+    "compose_model": [],
 }
 
 failures = []

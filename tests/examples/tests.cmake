@@ -3,11 +3,21 @@
 # arguments per example (exit status 2, the flag named, nothing written), a locked --out
 # (exit 4), a non-empty --out without --overwrite (exit 2); check_bad_arguments.py.
 if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
-  foreach(_ex hydraulic_fracture hf_isotropic rock_specimen calibrate calibrate_permeability flow_linear flow_radial lap_shear)
+  foreach(_ex hydraulic_fracture hf_isotropic rock_specimen calibrate calibrate_permeability flow_linear flow_radial lap_shear compose_model)
     add_test(NAME "examples: ${_ex} refuses bad arguments (exit 2, flag named), a locked --out (exit 4), a non-empty --out (exit 2)"
              COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_bad_arguments.py
                      --work ${CMAKE_CURRENT_BINARY_DIR}/bad_arguments_${_ex} --example ${_ex} $<TARGET_FILE:${_ex}>)
     set_tests_properties("examples: ${_ex} refuses bad arguments (exit 2, flag named), a locked --out (exit 4), a non-empty --out (exit 2)"
                          PROPERTIES TIMEOUT 300)
   endforeach()
+endif()
+
+# The page a newcomer copies (examples/compose_model): a composed model's injection into a sealed
+# bonded lattice against storage alone (dP/dt = K_f Q / V) and the fluid mass balance.
+if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
+  add_test(NAME "examples: compose_model mean pore pressure rises at K_f Q / V within 1 %, mass balance within 5e-4"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_compose_model.py
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/compose_model_out $<TARGET_FILE:compose_model>)
+  set_tests_properties("examples: compose_model mean pore pressure rises at K_f Q / V within 1 %, mass balance within 5e-4"
+                       PROPERTIES TIMEOUT 120)
 endif()
