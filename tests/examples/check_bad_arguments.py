@@ -115,6 +115,14 @@ BAD = {
         (["--filling", "cement", "--seeds", "abc"], "--seeds"),
         (["--filling", "cement", "--no-such-flag"], "--no-such-flag"),
     ],
+    "compose_model": [
+        (["--rate", "-1"], "--rate"),
+        (["--rate", "inf"], "--rate"),
+        (["--time", "0"], "--time"),
+        (["--time", "1e3"], "--time"),
+        (["--time", "abc"], "--time"),
+        (["--no-such-flag"], "--no-such-flag"),
+    ],
 }
 
 # valid arguments that reach the output folder at once (the lock and emptiness checks)
@@ -128,6 +136,7 @@ VALID = {
     "flow_radial": ["--quiet"],
     "lap_shear": ["--quiet", "--filling", "cement"],
     "nf_lab": ["--quiet", "--test", "1"],
+    "compose_model": [],
 }
 
 failures = []
