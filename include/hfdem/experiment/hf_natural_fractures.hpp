@@ -23,7 +23,7 @@
 #include <hfdem/analysis/interaction_classifier.hpp>
 #include <hfdem/core/error.hpp>
 #include <hfdem/experiment/hf_specimen.hpp>
-#include <hfdem/experiment/permeameter.hpp>
+#include <hfdem/lab/permeameter.hpp>
 #include <hfdem/flow/fracture_permeability.hpp>
 #include <hfdem/lab/filling.hpp>
 #include <hfdem/specimen/natural_fractures.hpp>

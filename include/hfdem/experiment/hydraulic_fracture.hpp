@@ -2,7 +2,7 @@
 /// \file The hydraulic-fracturing experiment of SPEC.md §4 (R3; issue 6 items 1-4): a square
 /// bonded specimen of a sample's material (hf_specimen.hpp) confined by servo walls (sigma_H on
 /// x, sigma_h on y, held during injection), aperture parameters from the permeability
-/// calibration (experiment/permeameter.hpp, so the matrix has the sample's permeability, or
+/// calibration (lab/permeameter.hpp, so the matrix has the sample's permeability, or
 /// given), a central wellbore carved out (specimen::carve_wellbore), an optional strength-free
 /// notch along sigma_H or sigma_h (specimen::install_notch; further notch lines through the hole
 /// with extra_notch_angles_deg, e.g. SPEC R3b's 0/90 and +-45 pairs), pore pressure 0 initially and at

@@ -15,7 +15,7 @@
 ///        w_f = w_h (sum(L_p) / L_f)^(1/3).
 ///     sum(L_p) / L_f (about 1-2) is a property of the packing along the line, computed from the
 ///     installed joints, not fitted.
-/// The permeameter measures the result (experiment/permeameter.hpp measure_fracture_permeability).
+/// The permeameter measures the result (lab/permeameter.hpp measure_fracture_permeability).
 #pragma once
 #include <hfdem/core/error.hpp>
 
