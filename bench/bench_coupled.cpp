@@ -8,7 +8,9 @@
 // initial pore pressure 0.1 MPa, residual-closure apertures (w0 = 1 um, F0 = 1 kN), K_f = 1e7 Pa
 // (the fluid spring K_f (2R)^2 / V_d stays well below the contact stiffness, so the staggered
 // cycles stay stable for as many iterations as the benchmark takes).
+// The implicit runs use implicit_solver's default (pcg); the *_direct ones its LDL^T solve.
 // Run: build/bench/bench_coupled --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Against another build, side by side: bench/side_by_side.py bench OLD/bench_coupled NEW/bench_coupled
 #include <benchmark/benchmark.h>
 
 #include <hfdem/flow/aperture/residual_closure.hpp>
@@ -22,6 +24,7 @@
 #include <omp.h>
 #endif
 
+#include <algorithm>
 #include <memory>
 
 namespace {
@@ -63,6 +66,11 @@ struct rig {
     flow = std::make_unique<Flow>(*sim, flow_params(reidentify), aperture, sch);
     flow->advance(1e-6);   // first cycle (allocations, pattern analysis) outside the timing
   }
+  template <class SP>
+  rig(hfdem::flow::coupling_schedule sch, bool reidentify, const SP& solver_params) {
+    flow = std::make_unique<Flow>(*sim, flow_params(reidentify), aperture, sch, solver_params);
+    flow->advance(1e-6);
+  }
 };
 
 rig<explicit_flow>& explicit_lock() {
@@ -75,6 +83,12 @@ rig<explicit_flow>& explicit_lock_reid() {
 }
 rig<implicit_flow>& implicit_sub() {
   static rig<implicit_flow> r(hfdem::flow::sub_cycled{.n_mech = 1}, false);
+  return r;
+}
+// the same with the direct LDL^T solve instead of the default pcg (implicit_solver.hpp)
+rig<implicit_flow>& implicit_sub_direct() {
+  static rig<implicit_flow> r(hfdem::flow::sub_cycled{.n_mech = 1}, false,
+                              hfdem::flow::implicit_params<double>{.method = hfdem::flow::implicit_method::direct});
   return r;
 }
 
@@ -120,8 +134,30 @@ void BM_flow_step_explicit_reidentify(benchmark::State& state) {
 }
 BENCHMARK(BM_flow_step_explicit_reidentify)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Linear-solve counters of the implicit solver over the benchmark's steps (implicit_stats).
+template <class Flow>
+void solve_counters(benchmark::State& state, Flow& flow) {
+  const auto& s = flow.solver().stats();
+  const double n = double(std::max<std::uint64_t>(s.steps, 1));
+  state.counters["cg_iterations"] = double(s.cg_iterations) / n;
+  state.counters["fallbacks"] = double(s.fallbacks);
+}
+
 void BM_flow_step_implicit(benchmark::State& state) {
   auto& r = implicit_sub();
+  one_thread();
+  r.flow->solver().reset_stats();
+  for (auto _ : state) {
+    r.flow->invalidate_geometry();
+    r.flow->flow_step(1e-4);
+  }
+  counters(state, *r.sim, r.flow->network());
+  solve_counters(state, *r.flow);
+}
+BENCHMARK(BM_flow_step_implicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_flow_step_implicit_direct(benchmark::State& state) {
+  auto& r = implicit_sub_direct();
   one_thread();
   for (auto _ : state) {
     r.flow->invalidate_geometry();
@@ -129,7 +165,31 @@ void BM_flow_step_implicit(benchmark::State& state) {
   }
   counters(state, *r.sim, r.flow->network());
 }
-BENCHMARK(BM_flow_step_implicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_flow_step_implicit_direct)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The implicit solve alone (pcg at its default tolerance, or direct) for flow steps of
+// dt = Arg x 1e-6 s: CG iterations grow as sqrt(dt / dt_explicit) (implicit_solver.hpp).
+template <hfdem::flow::implicit_method M>
+void BM_part_implicit_solve(benchmark::State& state) {
+  auto& r = explicit_lock();
+  one_thread();
+  const auto& net = r.flow->network();
+  auto st = r.flow->state();
+  hfdem::flow::implicit_solver<double> s({.method = M});
+  const double dt = double(state.range(0)) * 1e-6;
+  s.step(net, st, dt);   // pattern analysis outside the timing
+  s.reset_stats();
+  for (auto _ : state) {
+    st.source[net.num_domains() / 2] = (s.stats().steps % 2 ? 1e-9 : -1e-9);   // the pressures change every step
+    s.step(net, st, dt);
+  }
+  hfdem::flow::explicit_solver<double> ex;
+  state.counters["dt_over_explicit"] = dt / ex.critical_dt(net, st);
+  state.counters["cg_iterations"] = double(s.stats().cg_iterations) / double(std::max<std::uint64_t>(s.stats().steps, 1));
+  state.counters["fallbacks"] = double(s.stats().fallbacks);
+}
+BENCHMARK(BM_part_implicit_solve<hfdem::flow::implicit_method::pcg>)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_part_implicit_solve<hfdem::flow::implicit_method::direct>)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Parts of the explicit flow step, on copies of the coupling's network and state.
 void BM_part_volumes(benchmark::State& state) {
@@ -205,10 +265,20 @@ BENCHMARK(BM_cycle_lock_step_explicit_reidentify)->Unit(benchmark::kMillisecond)
 void BM_cycle_sub_cycled_implicit(benchmark::State& state) {
   auto& r = implicit_sub();
   one_thread();
+  r.flow->solver().reset_stats();
+  for (auto _ : state) r.flow->advance(1e-4);
+  counters(state, *r.sim, r.flow->network());
+  solve_counters(state, *r.flow);
+}
+BENCHMARK(BM_cycle_sub_cycled_implicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_cycle_sub_cycled_implicit_direct(benchmark::State& state) {
+  auto& r = implicit_sub_direct();
+  one_thread();
   for (auto _ : state) r.flow->advance(1e-4);
   counters(state, *r.sim, r.flow->network());
 }
-BENCHMARK(BM_cycle_sub_cycled_implicit)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_cycle_sub_cycled_implicit_direct)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -106,7 +106,10 @@ permeameter_result measure_permeability(const Sim& sim, double x0, double x1, do
                 .bottom = flow::side_condition<double>::closed(),
                 .top = flow::side_condition<double>::closed()},
   };
-  flow::coupled_flow<Sim, Law, flow::implicit_solver<double>> cf(copy, cp, lp, flow::flow_only{});
+  // steady-state steps (steady_dt far above the explicit step): the direct solve, which pcg
+  // would fall back to anyway (flow/implicit_solver.hpp)
+  flow::coupled_flow<Sim, Law, flow::implicit_solver<double>> cf(copy, cp, lp, flow::flow_only{},
+                                                                 flow::implicit_params<double>{.method = flow::implicit_method::direct});
   const int left = cf.reservoir_of(0), right = cf.reservoir_of(1);
   if (left < 0 || right < 0) throw simulation_error("hfdem: permeameter: no pipe reaches the left or right side");
   double q_in = 0, q_out = 0;

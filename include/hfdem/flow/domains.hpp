@@ -24,6 +24,10 @@
 ///             - sum_floaters pi R^2 ],   clamped to V_d >= V_min,
 /// alpha_k = angle of the face at its k-th vertex occurrence (2 pi at a dangling end). For an
 /// island's outer face this sum is minus the island footprint, so one formula serves both.
+/// alpha_k = theta(v->u) - theta(v->w) (mod 2 pi, in (0, 2 pi]) from the directions of the
+/// two sides, which edge_directions gives per edge without a libm call for edges that turned
+/// less than 5.7 degrees since construction (edge_directions.hpp); the same angle as
+/// atan2(cross, dot) at the vertex within a few ulp of 2 pi (docs/flow.md "Domain volumes").
 ///
 /// Face split (re-identification, docs/flow.md): a new edge (i, j) whose centre segment runs
 /// inside one interior face as a chord (both discs on that face's cycle, the segment inside the
@@ -40,6 +44,7 @@
 #pragma once
 #include <hfdem/core/error.hpp>
 #include <hfdem/core/scalar.hpp>
+#include <hfdem/flow/edge_directions.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -219,6 +224,7 @@ class domain_network {
     find_wellbore(positions);
     volume_.assign(num_domains_, S(0));
     min_volume_ = 0;
+    dirs_.reset(edges_, positions);
     update_volumes(positions, radii);
     if (num_domains_ > 0) {
       const S mean = std::accumulate(raw_volume_.begin(), raw_volume_.end(), S(0)) / S(num_domains_);
@@ -306,16 +312,7 @@ class domain_network {
   }
   /// Pore area of face f [m^2]: signed polygon area minus the disc sectors inside the face.
   S face_pore_area(std::size_t f, std::span<const vec2> x, std::span<const S> r) const {
-    const auto c = face_cycle(f);
-    const std::size_t n = c.size();
-    const vec2 o = x[c[0]];
-    S poly = 0, sectors = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t u = c[k == 0 ? n - 1 : k - 1], v = c[k], w = c[k + 1 == n ? 0 : k + 1];
-      poly += detail::cross2<S>(x[v] - o, x[w] - o);
-      sectors += detail::face_angle<S>(x[u], x[v], x[w]) * r[v] * r[v];     // MODEL.md §8.2
-    }
-    return (poly - sectors) / S(2);
+    return pore_area(f, x, r, [&](std::size_t e) { return edge_theta(e, x); });
   }
   /// Area centroid of domain d's polygon [m] (e.g. to select fixed-pressure domains, MODEL.md §8.5).
   vec2 centroid(std::size_t d, std::span<const vec2> x) const {
@@ -342,12 +339,15 @@ class domain_network {
   void update_volumes(std::span<const vec2> x, std::span<const S> r) {
     check_sizes(x.size(), r.size());
     raw_volume_.resize(num_domains_);
-    for (std::size_t d = 0; d < num_domains_; ++d) volume_of(d, x, r);
+    theta_.resize(edges_.size());   // every edge's direction once (file comment)
+    for (std::size_t e = 0; e < edges_.size(); ++e) theta_[e] = edge_theta(e, x);
+    const auto cached = [&](std::size_t e) { return theta_[e]; };
+    for (std::size_t d = 0; d < num_domains_; ++d) volume_of(d, x, r, cached);
   }
-  /// The same for domain d only.
+  /// The same for domain d only (the same bits as update_volumes() gives it).
   void update_volume(std::size_t d, std::span<const vec2> x, std::span<const S> r) {
     check_sizes(x.size(), r.size());
-    volume_of(d, x, r);
+    volume_of(d, x, r, [&](std::size_t e) { return edge_theta(e, x); });
   }
 
   /// \brief Where a new edge (i, j) would cut an interior face as a chord (file comment), from
@@ -560,9 +560,42 @@ class domain_network {
                               std::to_string(num_discs_) + " discs");
   }
 
-  void volume_of(std::size_t d, std::span<const vec2> x, std::span<const S> r) {
+  // Direction of edge e's centre vector i -> j [rad] (edge_directions.hpp).
+  S edge_theta(std::size_t e, std::span<const vec2> x) const {
+    return dirs_.theta(e, x[edges_[e].j] - x[edges_[e].i]);
+  }
+
+  // Polygon area minus the disc sectors of face f (MODEL.md §8.2), the sector angle at vertex
+  // k from the directions of its sides (file comment): half-edge h = 2e (i -> j) points along
+  // theta_e, h = 2e + 1 along theta_e + pi; the side v->u is the reverse of the arriving
+  // half-edge. theta(e) gives theta_e.
+  template <class Theta>
+  S pore_area(std::size_t f, std::span<const vec2> x, std::span<const S> r, const Theta& theta) const {
+    const auto c = face_cycle(f);
+    const auto hs = face_halfedges(f);
+    const std::size_t n = c.size();
+    const vec2 o = x[c[0]];
+    const auto dir = [&](std::size_t h) { return (h & 1) ? theta(h >> 1) + S(pi) : theta(h >> 1); };
+    S poly = 0, sectors = 0;
+    S back = dir(hs[n - 1] ^ 1);   // v->u at vertex 0: the reverse of the last half-edge
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t v = c[k], w = c[k + 1 == n ? 0 : k + 1];
+      poly += detail::cross2<S>(x[v] - o, x[w] - o);
+      const S fwd = dir(hs[k]);
+      S alpha = back - fwd;                              // ccw from v->w to v->u
+      if (alpha <= S(0)) alpha += S(2 * pi);
+      if (alpha <= S(0)) alpha += S(2 * pi);
+      if (alpha > S(2 * pi)) alpha -= S(2 * pi);
+      sectors += alpha * r[v] * r[v];                    // MODEL.md §8.2
+      back = dir(hs[k] ^ 1);
+    }
+    return (poly - sectors) / S(2);
+  }
+
+  template <class Theta>
+  void volume_of(std::size_t d, std::span<const vec2> x, std::span<const S> r, const Theta& theta) {
     S area = 0;
-    for (std::size_t f : domain_faces(d)) area += face_pore_area(f, x, r);
+    for (std::size_t f : domain_faces(d)) area += pore_area(f, x, r, theta);
     for (std::size_t q : domain_floaters(d)) area -= S(pi) * r[q] * r[q];
     raw_volume_[d] = params_.thickness * area;
     volume_[d] = std::max(raw_volume_[d], min_volume_);                       // clamp, MODEL.md §8.2
@@ -839,6 +872,8 @@ class domain_network {
   std::size_t wellbore_ = no_index;
   std::vector<S> volume_, raw_volume_;
   S min_volume_ = 0;
+  edge_directions<S> dirs_;      // reference directions of the construction's edges
+  std::vector<S> theta_;         // every edge's direction in update_volumes() [rad]
   std::vector<face_split> splits_;
 };
 

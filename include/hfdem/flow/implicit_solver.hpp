@@ -8,8 +8,28 @@
 /// Dirichlet rows eliminated symmetrically (row = identity, their coupling moved to the
 /// right-hand side), so the matrix stays symmetric positive definite (storage V/(K_f dt) > 0 on
 /// every free diagonal). Only its lower triangle is stored; the sparsity pattern (all pipes,
-/// whatever is fixed) is built and analysed once per network (Eigen::SimplicialLDLT,
-/// analyzePattern once, factorize every step).
+/// whatever is fixed) is built and analysed once per network.
+///
+/// Linear solve (implicit_params::method, docs/flow.md "Implicit solve"):
+///  * pcg (default): conjugate gradients (Eigen::ConjugateGradient) preconditioned by the
+///    diagonal of this step's matrix (Jacobi), warm-started from the last pressures x0: CG solves
+///    A dx = r0 = b - A x0 and stops at |b - A x| <= tolerance |r0| (Euclidean norms [m^3/s]),
+///    i.e. relative to the step's own change, not to |b|, which the storage term's V P / (K dt)
+///    dominates (a criterion on |b| would accept a pressure change with a relative error of
+///    |b| / |r0| x tolerance). The Jacobi-scaled matrix has a condition number of about
+///    1 + 4 dt / dt_explicit (Gershgorin: storage diagonal against the pipes, dt_explicit =
+///    explicit_solver::critical_dt), so CG needs few iterations where the flow step is a
+///    few explicit steps or less (a quasi-static injection's matrix pores) and about
+///    sqrt(dt / dt_explicit) ln(2 / tolerance) / 2 beyond; a step that does not converge within
+///    max_iterations is solved by the direct factorisation instead (a fallback, counted and
+///    flagged in implicit_stats: it is never silent). An incomplete Cholesky preconditioner
+///    (Eigen::IncompleteCholesky) saved 20 % of the iterations on bench_coupled's specimen but
+///    cost half a factorisation to build each step (docs/performance.md). The unbooked residual is the
+///    ledger's only error: |imbalance| <= dt sum_d |r_d| (mass_ledger).
+///  * direct: Eigen::SimplicialLDLT factorisation every step (analyzePattern once per
+///    network), exact to round-off.
+/// Both depend on the current state only (pressures, volumes, conductances), so a restart
+/// from a checkpoint continues bit-identically.
 ///
 /// Pressure floor (fluid_params::pressure_floor): applied after the solve by clipping P < 0 to
 /// 0. This is not a complementarity solution: it breaks exact mass balance, and the volume it
@@ -33,6 +53,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
@@ -40,13 +61,48 @@
 
 namespace hfdem::flow {
 
+/// How implicit_solver solves its linear system (file comment).
+enum class implicit_method : std::uint8_t {
+  pcg,    ///< preconditioned conjugate gradients, LDL^T fallback (default)
+  direct  ///< sparse LDL^T factorisation every step
+};
+
+template <Scalar S = double>
+struct implicit_params {
+  implicit_method method = implicit_method::pcg;
+  /// pcg stop: residual reduction |b - A x| / |b - A x0| [-], in (0, 1e-3] (file comment; its
+  /// effect on the R3 breakdowns: docs/performance.md "Implicit flow step").
+  S tolerance = S(1e-10);
+  /// CG iterations before the step is solved by the direct factorisation instead, >= 1 (100:
+  /// about the cost of one factorisation on bench_coupled's 30 000 domains).
+  int max_iterations = 100;
+  void validate() const {
+    if (!(tolerance > 0 && tolerance <= S(1e-3))) throw_invalid("tolerance", double(tolerance), "(0, 1e-3]");
+    require_at_least("max_iterations", double(max_iterations), 1.0);
+  }
+};
+
+/// Counters of implicit_solver's linear solves (since construction or reset_stats()).
+struct implicit_stats {
+  std::uint64_t steps = 0;            ///< step() calls
+  std::uint64_t cg_iterations = 0;    ///< CG iterations in all
+  std::uint64_t fallbacks = 0;        ///< pcg steps that did not converge and were solved directly
+  int last_iterations = 0;            ///< CG iterations of the last step (0: direct, or x0 already exact)
+  bool last_fallback = false;         ///< the last step fell back to the direct solve
+};
+
 template <Scalar S = double>
 class implicit_solver {
  public:
   using scalar = S;
+  using params = implicit_params<S>;
   using matrix = Eigen::SparseMatrix<S, Eigen::ColMajor, int>;
 
-  implicit_solver() = default;
+  explicit implicit_solver(const params& p = params{}) : p_(p) { p_.validate(); }
+  const params& parameters() const { return p_; }
+  /// Solve counters (file comment: a fallback is reported here).
+  const implicit_stats& stats() const { return stats_; }
+  void reset_stats() { stats_ = implicit_stats{}; }
 
   /// Backward Euler has no stability limit: +inf [s]. Accuracy sets the step.
   S stable_dt(const domain_network<S>&, const flow_state<S>&) const {
@@ -118,10 +174,7 @@ class implicit_solver {
         rhs_[Eigen::Index(p.b)] += c * st.pressure[p.a];
       }
     }
-    ldlt_.factorize(A_);
-    if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow matrix factorisation failed");
-    x_ = ldlt_.solve(rhs_);
-    if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow solve failed");
+    solve(st);
 
     q_.resize(np_);
     qv_.assign(np_, S(0));
@@ -154,6 +207,46 @@ class implicit_solver {
   std::span<const S> floor_added() const { return floor_; }
 
  private:
+  void solve_direct() {
+    if (!ldlt_analyzed_) {
+      ldlt_.analyzePattern(A_);
+      ldlt_analyzed_ = true;
+    }
+    ldlt_.factorize(A_);
+    if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow matrix factorisation failed");
+    x_ = ldlt_.solve(rhs_);
+    if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow solve failed");
+  }
+
+  // x_ := the solution of A x = rhs_ (file comment, "Linear solve").
+  void solve(const flow_state<S>& st) {
+    ++stats_.steps;
+    stats_.last_iterations = 0;
+    stats_.last_fallback = false;
+    if (p_.method == implicit_method::direct || nd_ == 0) return solve_direct();
+    // warm start x0 = the last pressures (exact on the Dirichlet rows, whose r0 is 0)
+    for (std::size_t d = 0; d < nd_; ++d) x_[Eigen::Index(d)] = st.pressure[d];
+    r0_.noalias() = rhs_ - A_.template selfadjointView<Eigen::Lower>() * x_;
+    if (!(r0_.squaredNorm() > S(0))) return;   // x0 solves it (nothing changed)
+    if (!cg_analyzed_) {
+      cg_.analyzePattern(A_);
+      cg_analyzed_ = true;
+    }
+    cg_.setTolerance(p_.tolerance);
+    cg_.setMaxIterations(p_.max_iterations);
+    cg_.factorize(A_);   // the Jacobi preconditioner: this step's diagonal
+    dx_ = cg_.solve(r0_);   // |r0 - A dx| <= tolerance |r0|
+    stats_.last_iterations = int(cg_.iterations());
+    stats_.cg_iterations += std::uint64_t(cg_.iterations());
+    if (cg_.info() == Eigen::Success) {
+      x_ += dx_;
+      return;
+    }
+    ++stats_.fallbacks;   // not converged within max_iterations: the direct solve
+    stats_.last_fallback = true;
+    solve_direct();
+  }
+
   // Pattern: every diagonal, and (max(a,b), min(a,b)) for every internal pipe.
   void analyze(const domain_network<S>& net) {
     nd_ = net.num_domains();
@@ -178,18 +271,24 @@ class implicit_solver {
     off_.assign(np_, 0);
     for (std::size_t k = 0; k < np_; ++k)
       if (!pipes[k].to_reservoir) off_[k] = find(std::max(pipes[k].a, pipes[k].b), std::min(pipes[k].a, pipes[k].b));
-    ldlt_.analyzePattern(A_);
+    ldlt_analyzed_ = cg_analyzed_ = false;   // analysed when first needed
     rhs_.resize(Eigen::Index(nd_));
     x_.resize(Eigen::Index(nd_));
     net_ = &net;
   }
 
+  using preconditioner = Eigen::DiagonalPreconditioner<S>;
+
+  params p_;
+  implicit_stats stats_;
   const domain_network<S>* net_ = nullptr;
   std::size_t nd_ = 0, np_ = 0;
   matrix A_;
   Eigen::SimplicialLDLT<matrix, Eigen::Lower> ldlt_;
+  Eigen::ConjugateGradient<matrix, Eigen::Lower, preconditioner> cg_;
+  bool ldlt_analyzed_ = false, cg_analyzed_ = false;
   std::vector<std::size_t> diag_, off_;
-  Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_;
+  Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_, r0_, dx_;
   std::vector<S> q_, qv_, floor_;
   std::vector<S> extra_;   ///< extra compliance per domain [m^3/Pa] (empty: none)
 };
