@@ -49,8 +49,10 @@ def main():
     ap.add_argument("--reps", type=int, default=0)
     ap.add_argument("--filter", default=".")
     ap.add_argument("--min-time", default="0.3")
-    ap.add_argument("args", nargs=argparse.REMAINDER)
-    a = ap.parse_args()
+    argv = sys.argv[1:]
+    cut = argv.index("--") if "--" in argv else len(argv)
+    a = ap.parse_args(argv[:cut])
+    a.args = argv[cut + 1:]
     reps = a.reps or (5 if a.mode == "bench" else 3)
     if a.mode == "bench":
         runs = {"old": [], "new": []}
@@ -65,7 +67,7 @@ def main():
             w = statistics.median(r[n] for r in runs["new"])
             print(f"{n:52s} {o:9.3f} {w:9.3f} {o / w:8.2f}")
         return 0
-    args = [x for x in a.args if x != "--"]
+    args = a.args
     times = {"old": [], "new": []}
     for k in range(reps):
         for which in ("old", "new"):
