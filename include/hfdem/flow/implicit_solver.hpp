@@ -23,8 +23,9 @@
 ///    sqrt(dt / dt_explicit) ln(2 / tolerance) / 2 beyond; a step that does not converge within
 ///    max_iterations is solved by the direct factorisation instead (a fallback, counted and
 ///    flagged in implicit_stats: it is never silent). An incomplete Cholesky preconditioner
-///    (Eigen::IncompleteCholesky) saved 20 % of the iterations on bench_coupled's specimen but
-///    cost half a factorisation to build each step (docs/performance.md). The unbooked residual is the
+///    (Eigen::IncompleteCholesky) was tried on bench_coupled's specimen at dt = 1e-4 s: 41
+///    instead of 49 iterations at tolerance 1e-8, but building it each step took about half
+///    the time of the LDL^T factorisation, so Jacobi it is. The unbooked residual is the
 ///    ledger's only error: |imbalance| <= dt sum_d |r_d| (mass_ledger).
 ///  * direct: Eigen::SimplicialLDLT factorisation every step (analyzePattern once per
 ///    network), exact to round-off.
