@@ -9,6 +9,7 @@
 #pragma once
 #include <hfdem/io/binary_archive.hpp>
 #include <hfdem/io/csv.hpp>
+#include <hfdem/io/option_diff.hpp>
 #include <hfdem/io/simulation_output.hpp>
 
 #include <cmath>
@@ -70,14 +71,16 @@ struct checkpoint_schedule {
 };
 
 /// Refuses a checkpoint of another example, or one written with other options: `run.example`
-/// and `run.options` (a text of every option that changes the results) must match.
+/// and `run.options` (a text of every option that changes the results) must match; the
+/// refusal names each option that differs (io::describe_option_differences).
 inline void check_run(const hfdem::io::archive_reader& r, const std::string& example, const std::string& options) {
   const std::string e = r.get_string("run.example"), o = r.get_string("run.options");
   if (e != example)
     throw hfdem::io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: written by " + e + ", this is " + example);
   if (o != options)
-    throw hfdem::io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: written with the options\n  " + o +
-                                      "\nthis run has\n  " + options + "\n(restart with the same options)");
+    throw hfdem::io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: written with other options (" +
+                                      hfdem::io::describe_option_differences(o, options) +
+                                      "); restart with the same options");
 }
 inline void put_run(hfdem::io::archive_writer& w, const std::string& example, const std::string& options) {
   w.put_string("run.example", example);

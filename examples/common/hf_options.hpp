@@ -154,6 +154,9 @@ inline constexpr double hf_min_steps_to_breakdown = 20;
 /// is a handful of discs (pi * 2 = 6 at two diameters) rather than a hole (the coarse
 /// resolution of the SPEC samples has 2.9-4.5).
 inline constexpr double hf_wellbore_diameters = 2;
+/// Longest time the injection-system compliance alone may take to the expected breakdown [s]:
+/// 1e6 s (11.6 days), far beyond a laboratory test of minutes to hours (SPEC §4: 0.1 cc/min).
+inline constexpr double hf_max_ramp_time = 1e6;
 /// Finest R_min relative to the side: side / 2000 (5e-5 m in the 10 cm samples, ~10^6 discs;
 /// SPEC's resolution is side / 333).
 inline constexpr double hf_min_r_min_fraction = 1.0 / 2000;
@@ -219,6 +222,13 @@ inline void validate_hf_params(const hfdem::experiment::hf_params& p, bool rmin_
     throw_invalid("--pressure-step", p.pressure_step,
                   "(0, " + fmt(max_step) + "] Pa: at least " + fmt(hf_min_steps_to_breakdown) +
                       " steps to the expected breakdown, Hubbert-Willis " + fmt(pb / 1e6) + " MPa");
+  // the compliance C alone stores C P_b at the breakdown, filled at Q / open_length: no more
+  // than hf_max_ramp_time for that (issue 23: C = 1 m^3/Pa/m put the breakdown at 1.6e14 s)
+  const double max_c = hf_max_ramp_time * (p.injection_rate / p.sample.open_length) / pb;
+  if (p.injection_compliance > max_c)
+    throw_invalid("--injection-compliance", p.injection_compliance,
+                  "[0, " + fmt(max_c) + "] m^3/Pa/m: the injection system alone takes C P_b / (Q / open length) <= " +
+                      fmt(hf_max_ramp_time) + " s to the expected breakdown, Hubbert-Willis " + fmt(pb / 1e6) + " MPa");
 }
 
 }  // namespace example_hf

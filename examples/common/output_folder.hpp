@@ -12,15 +12,21 @@
 ///   picture scripts may read it there) and commit_summary() renames it to summary.json, an
 ///   atomic step, at the very end. A folder without summary.json is visibly unfinished; a
 ///   restart removes a summary.json left by an earlier end of the run.
+/// - a run key: a fresh run writes `run KEY` into the marker, KEY a hash of the options that
+///   change its outputs (run_key()); a restart checks with require_run_key() that the folder
+///   holds the outputs of a run with its options, so a checkpoint restarted into another run's
+///   --out cannot mix two runs' series (issue 23 item 4).
 /// POSIX (open, flock, rename).
 #pragma once
 #include <hfdem/core/error.hpp>
 #include <hfdem/io/error.hpp>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -34,6 +40,7 @@ namespace example_output {
 struct folder_options {
   bool overwrite = false;  ///< --overwrite: clear a non-empty folder of a fresh run
   bool restart = false;    ///< --restart: continue the outputs already in the folder
+  std::string run_key{};   ///< run_key() of the run's options, written into the marker ("" = none)
 };
 
 class output_folder {
@@ -64,6 +71,37 @@ class output_folder {
   ~output_folder() { release(); }
 
   const std::string& path() const noexcept { return dir_; }
+
+  /// A key of the options text `options` (every option that changes the outputs): FNV-1a 64 in hex.
+  static std::string run_key(const std::string& options) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : options) h = (h ^ c) * 1099511628211ull;
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+  }
+  /// \brief After a restart's checkpoint was accepted: the folder must be one a run with the
+  /// same options wrote (its marker's run key equals `key`); invalid_parameter naming --out and
+  /// both keys otherwise (exit status 2).
+  void require_run_key(const std::string& key) const {
+    namespace fs = std::filesystem;
+    std::string found;
+    if (std::FILE* m = std::fopen((fs::path(dir_) / marker_name).c_str(), "r")) {
+      char line[256];
+      while (std::fgets(line, sizeof line, m))
+        if (std::string_view l(line); l.rfind("run ", 0) == 0) {
+          found = std::string(l.substr(4));
+          while (!found.empty() && (found.back() == '\n' || found.back() == '\r')) found.pop_back();
+        }
+      std::fclose(m);
+    }
+    if (found == key) return;
+    throw hfdem::invalid_parameter(
+        "hfdem: parameter '--out' = '" + dir_ + "' does not hold the outputs of this run: " +
+        (found.empty() ? std::string("it has no run key (no ") + marker_name + " of a run)"
+                       : "its run key is " + found + ", the checkpoint's options give " + key) +
+        "; restart into the folder the checkpoint was written in");
+  }
   std::string lock_path() const { return dir_ + "/" + lock_name; }
   std::string summary_path() const { return dir_ + "/summary.json"; }
   /// Where the example writes its summary until commit_summary().
@@ -104,6 +142,7 @@ class output_folder {
       std::FILE* m = std::fopen((fs::path(dir_) / marker_name).c_str(), "w");
       if (m == nullptr) hfdem::io::detail::throw_io("write", (fs::path(dir_) / marker_name).string());
       std::fprintf(m, "%s\n", example.c_str());
+      if (!o.run_key.empty()) std::fprintf(m, "run %s\n", o.run_key.c_str());
       if (std::fclose(m) != 0) hfdem::io::detail::throw_io("write", (fs::path(dir_) / marker_name).string());
     } else {
       fs::remove(summary_path(), ec);  // the end of an earlier run of this folder is no longer the end

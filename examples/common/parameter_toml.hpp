@@ -284,10 +284,28 @@ inline std::string aperture_toml(const aperture_record& a) {
   return os.str();
 }
 
-/// The residual-closure parameters of an aperture.toml (validated; tension_multiplier 1 if absent).
+/// \brief The residual-closure parameters of an aperture.toml (validated; tension_multiplier 1
+/// if absent). Strict as the other readers: residual_aperture and half_closure_force are
+/// required, every value must have its type (numbers; `material` a string; `seed` a whole
+/// number >= 0), and a key that aperture_toml does not write (a misspelt one) is refused, each
+/// naming the file, the line and the key. The search's record (material, target_md, ...) is
+/// optional (a hand-written file may carry only [aperture]).
 inline hfdem::flow::residual_closure::params aperture_from(const parameter_file& d) {
   if (!d.find("aperture") || !d.find("aperture")->is_table())
     throw invalid_parameter("hfdem: parameter 'aperture' file '" + d.source + "' has no [aperture] table");
+  d.refuse_unknown({"material", "target_md", "measured_md", "r_min", "side", "sigma_x", "sigma_y", "seed",
+                    "aperture.residual_aperture", "aperture.half_closure_force", "aperture.tension_multiplier"});
+  if (d.has("material")) (void)d.text("material");
+  for (const char* k : {"target_md", "measured_md", "r_min", "side", "sigma_x", "sigma_y"})
+    if (d.has(k)) {
+      const double v = d.number(k);
+      d.located(k, [&] {
+        hfdem::require_finite(k, v);
+        hfdem::require_non_negative(k, v);
+      });
+    }
+  if (d.has("seed") && !(d.find("seed")->is_integer() && d.find("seed")->value<std::int64_t>().value_or(-1) >= 0))
+    throw invalid_parameter("hfdem: parameter 'seed'" + d.where("seed") + " must be a whole number >= 0");
   hfdem::flow::residual_closure::params p{};
   p.residual_aperture = d.number("aperture.residual_aperture");
   p.half_closure_force = d.number("aperture.half_closure_force");

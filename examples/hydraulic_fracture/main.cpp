@@ -239,7 +239,12 @@ int main(int argc, char** argv) {
     example_hf::validate_hf_params(p, app.count("--rmin") > 0, app.count("--tensile-strength") ? tensile : std::nan(""));
     ex::hydraulic_fracture hf(p);
     if (specimen_t >= 0) require_closed("--specimen-tensile-strength", specimen_t, 0.0, 1e9);
-    const example_output::output_folder folder(out, "hydraulic_fracture", {.overwrite = overwrite, .restart = !restart.empty()});
+    // output cursors (checkpoint sections run.*); options that change the outputs must match
+    const std::string run_options = "vtk_every=" + std::to_string(vtk_every);
+    // the folder's run key: a restart continues only a folder of a run with these options
+    const std::string run_key = example_output::output_folder::run_key(hf.params_text() + " " + run_options);
+    const example_output::output_folder folder(
+        out, "hydraulic_fracture", {.overwrite = overwrite, .restart = !restart.empty(), .run_key = run_key});
     // the specimen's own tensile strength (hf_tension_twin.hpp): the direct-tension twin on the
     // same micro-parameters, resolution and seed, before the injection (deterministic: a
     // restarted run computes the same value)
@@ -254,8 +259,6 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s: specimen tensile strength %.3f MPa (%.1f s)\n", sample.c_str(),
                      twin->tensile_strength / 1e6, twin->wall_time);
     }
-    // output cursors (checkpoint sections run.*); options that change the outputs must match
-    const std::string run_options = "vtk_every=" + std::to_string(vtk_every);
     const std::string ckpt_path = out + "/checkpoint.hfdem";
     std::uint64_t csv_at = 0, vtk_count = 0;
     frame f_init, f_peak;
@@ -271,6 +274,7 @@ int main(int argc, char** argv) {
         f_init = get_frame(r, "run.frame_initiation");
         f_peak = get_frame(r, "run.frame_breakdown");
       });
+      folder.require_run_key(run_key);  // after the checkpoint's own checks (damage, options)
       if (!quiet)
         std::fprintf(stderr, "%s: restarted from %s at flow step %llu, t = %.9g s\n", sample.c_str(), restart.c_str(),
                      (unsigned long long)hf.flow_steps(), hf.flow().flow_time());

@@ -47,6 +47,14 @@ BAD = {
         (["--checkpoint-every", "-3"], "--checkpoint-every"),
         (["--checkpoint-every", "1e30"], "--checkpoint-every"),
         (["--aperture", "/nonexistent/aperture.toml"], "--aperture"),
+        (["--aperture", "@misspelt.toml"], ["misspelt.toml", "aperture.residual_apperture"]),
+        (["--aperture", "@wrong_type.toml"], ["wrong_type.toml", "aperture.residual_aperture", "string"]),
+        (["--aperture", "@missing.toml"], ["missing.toml", "aperture.residual_aperture", "missing"]),
+        (["--aperture", "@unknown_top.toml"], ["unknown_top.toml", "sigma_z"]),
+        (["--aperture", "@bad_seed.toml"], ["bad_seed.toml", "seed"]),
+        (["--aperture", "@boolean.toml"], ["boolean.toml", "aperture.half_closure_force", "boolean"]),
+        (["--injection-compliance", "1"], "--injection-compliance"),
+        (["--injection-compliance", "-1e-12"], "--injection-compliance"),
         (["--restart", "/nonexistent/checkpoint.hfdem"], "/nonexistent/checkpoint.hfdem"),
         (["--no-such-flag"], "--no-such-flag"),
     ],
@@ -99,6 +107,16 @@ BAD = {
     ],
 }
 
+# files of the table ("@NAME" in a row is the path of FILES[NAME], written into the work folder)
+FILES = {
+    "misspelt.toml": "[aperture]\nresidual_apperture = 3.6e-6\nhalf_closure_force = 72.9\n",
+    "wrong_type.toml": "[aperture]\nresidual_aperture = \"3.6e-6\"\nhalf_closure_force = 72.9\n",
+    "missing.toml": "[aperture]\nhalf_closure_force = 72.9\n",
+    "unknown_top.toml": "sigma_z = 1e6\n[aperture]\nresidual_aperture = 3.6e-6\nhalf_closure_force = 72.9\n",
+    "bad_seed.toml": "seed = -3\n[aperture]\nresidual_aperture = 3.6e-6\nhalf_closure_force = 72.9\n",
+    "boolean.toml": "[aperture]\nresidual_aperture = 3.6e-6\nhalf_closure_force = true\n",
+}
+
 # valid arguments that reach the output folder at once (the lock and emptiness checks)
 VALID = {
     "hydraulic_fracture": ["--quiet"],
@@ -140,13 +158,19 @@ def main():
     os.makedirs(work)
 
     # 1. bad arguments: status 2, the flag named, nothing written
+    for fname, text in FILES.items():
+        with open(os.path.join(work, fname), "w") as f:
+            f.write(text)
     for k, (args, flag) in enumerate(BAD[name]):
         out = os.path.join(work, "bad_%02d" % k)
+        args = [os.path.join(work, x[1:]) if x.startswith("@") else x for x in args]
         rc, err = run(exe, args + ["--out", out], timeout=60)
         nothing = not os.path.exists(out) or not os.listdir(out)
-        check(rc == 2 and flag in err and nothing,
+        wanted = flag if isinstance(flag, list) else [flag]
+        named = all(w in err for w in wanted)
+        check(rc == 2 and named and nothing,
               "%s %s: exit %s (want 2), names %s: %s, wrote nothing: %s; stderr: %s" %
-              (name, " ".join(args), rc, flag, flag in err, nothing, short(err)))
+              (name, " ".join(args), rc, ", ".join(wanted), named, nothing, short(err)))
 
     valid = VALID[name]
     # 2. a locked folder: status 4, the lock file and the holder named

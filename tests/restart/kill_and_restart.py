@@ -3,13 +3,17 @@
 """Kill-and-restart check of an example (issue 3 item 5, docs/outputs.md "Checkpoints").
 
   kill_and_restart.py --exe EXE --work DIR --every E --stop-option=OPT --stop N
-                      [--changed-option="ARG ..."] -- ARGS...
+                      [--changed-option="ARG ..." [--changed-name NAME]]
+                      [--other-run-option="ARG ..."] -- ARGS...
 
 1. EXE ARGS --out DIR/A                                   (the uninterrupted run)
 2. EXE ARGS --out DIR/B --checkpoint-every E OPT N        (stopped on request: status 5)
 3. damaged copies of DIR/B/checkpoint.hfdem (truncated, one flipped byte, another content
    version with a valid checksum) and a restart with other options (--changed-option) are
-   refused with a non-zero status and a message naming the reason; the .prev is kept
+   refused with a non-zero status and a message naming the reason (--changed-name: the
+   option that differs, with the checkpoint's value and this run's); the .prev is kept;
+   with --other-run-option, a run with that option stopped in DIR/C, and the checkpoint of B
+   restarted into C (another run's folder) is refused with status 2 naming --out, C untouched
 4. EXE ARGS --out DIR/B --checkpoint-every E --restart DIR/B/checkpoint.hfdem
 5. every output file of A and B is compared: CSV, PVD, VTP byte for byte, JSON by value
    with every key starting with "wall_time" ignored (PNG pictures and checkpoints skipped).
@@ -98,6 +102,8 @@ def main():
     ap.add_argument("--stop-option", required=True)
     ap.add_argument("--stop", required=True)
     ap.add_argument("--changed-option", default="")
+    ap.add_argument("--changed-name", default="")
+    ap.add_argument("--other-run-option", default="")
     ap.add_argument("args", nargs=argparse.REMAINDER)
     o = ap.parse_args()
     args = [x for x in o.args if x != "--"]
@@ -138,6 +144,21 @@ def main():
         p = run([o.exe] + args + o.changed_option.split() + ["--out", os.path.join(o.work, "refused"), "--restart", ck])
         check(p.returncode == 2 and "refused" in p.stderr and ("options" in p.stderr or "parameters" in p.stderr),
               "a restart with other options (%s) is refused" % o.changed_option)
+        if o.changed_name:
+            named = (o.changed_name + ": checkpoint ") in p.stderr and ", this run " in p.stderr
+            check(named, "the refusal names the option that differs (%s) with both values: %s" %
+                  (o.changed_name, p.stderr.strip()[-300:]))
+    if o.other_run_option:
+        C = os.path.join(o.work, "C")
+        p = run([o.exe] + args + o.other_run_option.split() + ["--out", C, "--checkpoint-every", o.every,
+                                                               o.stop_option, "1"], expect=5)
+        before = {n: open(os.path.join(C, n), "rb").read() for n in os.listdir(C) if n.endswith(".csv")}
+        p = run([o.exe] + args + ["--out", C, "--checkpoint-every", o.every, "--restart", ck])
+        after = {n: open(os.path.join(C, n), "rb").read() for n in os.listdir(C) if n.endswith(".csv")}
+        check(p.returncode == 2 and "'--out'" in p.stderr and "does not hold the outputs of this run" in p.stderr and
+              before == after and len(before) > 0,
+              "a restart into another run's --out (%s) is refused with status 2, its CSVs untouched (status %d: %s)" %
+              (o.other_run_option, p.returncode, p.stderr.strip()[-300:]))
 
     p = run([o.exe] + args + ["--out", B, "--checkpoint-every", o.every, "--restart", ck], expect=0)
     check(p.returncode == 0, "the restarted run ends with status 0")

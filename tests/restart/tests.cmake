@@ -12,6 +12,7 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/kill_and_restart.py
                    --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_hydraulic_fracture
                    --every 120 --stop-option=--stop-after-steps --stop 300 --changed-option=--mech-steps=21
+                   --changed-name mech_steps --other-run-option=--seed=2
                    -- --sample mortar --resolution coarse --pressure-step 0.1e6 --quiet)
   add_test(NAME "restart: calibrate ucs one seed stopped and restarted equals the uninterrupted run"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/kill_and_restart.py

@@ -115,6 +115,7 @@
 /// uninterrupted run. inject(observer, pause) returns false when pause(*this), asked after
 /// every flow step at a clean loop boundary, said stop.
 #pragma once
+#include <hfdem/analysis/divergence_guard.hpp>
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/core/error.hpp>
@@ -126,6 +127,7 @@
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
 #include <hfdem/io/checkpoint.hpp>
+#include <hfdem/io/option_diff.hpp>
 #include <hfdem/specimen/joints.hpp>
 #include <hfdem/specimen/wellbore.hpp>
 
@@ -220,6 +222,9 @@ struct hf_params {
   double plateau_drift_tolerance = analysis::pressure_event_params{}.plateau_drift_tolerance;
   double max_time = 0;                ///< flow time cap before the fracture reaches a side [s]; 0 = 20 x the Hubbert-Willis ramp time (T = 5 MPa)
   std::uint64_t max_flow_steps = 20000;  ///< [-], >= 1
+  /// Divergence guards checked after every flow step (analysis/divergence_guard.hpp), against
+  /// the servo targets and P_ref with T the material's target tensile strength, else UCS / 12.
+  analysis::divergence_limits divergence{};
 
   double resolved_r_min() const { return r_min > 0 ? r_min : hf_r_min(hf_resolution::coarse, sample.side); }
   /// The notch length [m]: notch_length, else the sample's, else notch_diameters x 2 `mean_radius`.
@@ -276,6 +281,7 @@ struct hf_params {
     require_open("plateau_drift_tolerance", plateau_drift_tolerance, 0.0, 1.0);
     require_non_negative("max_time", max_time);
     require_at_least("max_flow_steps", double(max_flow_steps), 1.0);
+    divergence.validate();
     // the notch must end inside the specimen
     const double r = resolved_r_min();
     const double rbar = 0.5 * (1 + 1.66) * r;
@@ -536,6 +542,7 @@ class hydraulic_fracture {
       track_tips(rec);
       records_.push_back(rec);
       observer(*this, rec);
+      check_divergence_guards(rec, cracks_before, cur.n + 1);  // after the observer: the record is kept
       // reached a side?
       // only cracks after the first wellbore break count: a lone bond breaking at a loaded
       // side before initiation is not the fracture reaching it (seen in the 15 cm R3b runs)
@@ -614,7 +621,8 @@ class hydraulic_fracture {
                       std::to_string(checkpoint_version));
       const std::string was = r.get_string("hf.params");
       if (was != params_text())
-        refuse(r, "written with other experiment parameters:\n  " + was + "\nthis run has\n  " + params_text());
+        refuse(r, "written with other experiment parameters (" + io::describe_option_differences(was, params_text()) +
+                      "); restart with the same options");
       flow_ = std::make_unique<coupling>(sim_, r);
       apply_injection_compliance();
       load_state(r);
@@ -1002,6 +1010,24 @@ class hydraulic_fracture {
     std::size_t w = 0;
     for (const auto& e : sim_.cracks.events) w += on_wellbore(e.particle_a, e.particle_b);
     rec.wellbore_cracks = w;
+  }
+  // analysis/divergence_guard.hpp; cracks are broken bonds, so the intact bonds before the
+  // step are the intact ones now plus the cracks of the step
+  void check_divergence_guards(const hf_record& rec, std::size_t cracks_before, std::uint64_t step) const {
+    if (!p_.divergence.enabled) return;
+    const double t_target = mat_->targets.tensile_strength.value;
+    const double t = std::isfinite(t_target) ? t_target : mat_->targets.ucs.value / 12;
+    const analysis::divergence_reference ref{
+        .sigma_x_target = p_.sample.sigma_H, .sigma_y_target = p_.sample.sigma_h,
+        .reference_pressure = analysis::kirsch_reference_pressure(p_.sample.sigma_H, p_.sample.sigma_h, t)};
+    const std::size_t broken = rec.cracks - cracks_before;
+    analysis::check_divergence(p_.divergence, ref,
+                               {.step = step, .time = rec.time, .wellbore_pressure = rec.pressure,
+                                .sigma_x = rec.sigma_x, .sigma_y = rec.sigma_y,
+                                .intact_before = sim_.bond_count() + broken, .broken = broken,
+                                .force_ratio = rec.ufr, .injected = rec.injected,
+                                .ledger_error = rec.injected + rec.wellbore_void - rec.wellbore_storage -
+                                                rec.wellbore_outflow});
   }
   void track_tips(hf_record& rec) const {
     const auto pts = crack_points();
