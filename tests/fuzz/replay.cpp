@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// Deterministic replay of the fuzz corpus (issue 23 item 6), built with the normal compiler so
+// CI runs it without clang: every file of tests/fuzz/corpus/<reader>/ (and, for checkpoints, the
+// valid archive of readers.hpp seed_checkpoint()) goes through its reader, then MUTATIONS deterministic mutations
+// of each (byte flips, overwrites with boundary bytes, truncations, duplicated and deleted
+// runs; a fixed-seed generator). Every input must be accepted or refused with the reader's
+// named error (readers.hpp). Exit 0 when all were, 1 otherwise (a crash fails the test too).
+//
+//   fuzz_replay CORPUS_DIR SCRATCH_DIR MUTATIONS
+#include "readers.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <vector>
+
+namespace fs = std::filesystem;
+using bytes = std::vector<std::uint8_t>;
+
+namespace {
+bytes mutate(const bytes& in, std::mt19937_64& g) {
+  bytes b = in;
+  const int edits = 1 + int(g() % 4);
+  for (int e = 0; e < edits; ++e) {
+    const std::size_t n = b.size();
+    const std::size_t at = n ? g() % n : 0;
+    switch (g() % 6) {
+      case 0: if (n) b[at] ^= std::uint8_t(1u << (g() % 8)); break;
+      case 1: {
+        static const std::uint8_t edge[] = {0, 0xff, 0x7f, 0x80, '=', '[', ']', '"', '\n', '.', '-', 'e'};
+        if (n) b[at] = edge[g() % sizeof edge];
+        break;
+      }
+      case 2: b.resize(at); break;
+      case 3: if (n) { const std::size_t len = std::min<std::size_t>(1 + g() % 16, n - at); b.insert(b.begin() + long(at), b.begin() + long(at), b.begin() + long(at + len)); } break;
+      case 4: if (n) { const std::size_t len = std::min<std::size_t>(1 + g() % 16, n - at); b.erase(b.begin() + long(at), b.begin() + long(at + len)); } break;
+      default: if (n >= 8) { const std::uint64_t v = g(); std::copy_n(reinterpret_cast<const std::uint8_t*>(&v), std::min<std::size_t>(8, n - at), b.begin() + long(at)); } break;
+    }
+  }
+  return b;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: fuzz_replay CORPUS_DIR SCRATCH_DIR MUTATIONS\n");
+    return 2;
+  }
+  const fs::path corpus = argv[1], scratch_dir = argv[2];
+  const long mutations = std::strtol(argv[3], nullptr, 10);
+  fs::create_directories(scratch_dir);
+  const std::string scratch = (scratch_dir / "fuzz.hfdem").string();
+  std::mt19937_64 g(23);
+  std::size_t inputs = 0, bad = 0;
+  for (const auto& [dir, kind] : {std::pair{"toml", hfdem_fuzz::reader::toml}, std::pair{"checkpoint", hfdem_fuzz::reader::checkpoint}}) {
+    std::vector<bytes> seeds;
+    std::vector<fs::path> files;
+    if (fs::is_directory(corpus / dir))
+      for (const auto& e : fs::directory_iterator(corpus / dir)) files.push_back(e.path());
+    std::sort(files.begin(), files.end());  // a fixed order: the mutations are reproducible
+    for (const auto& p : files) {
+      std::ifstream in(p, std::ios::binary);
+      seeds.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    if (kind == hfdem_fuzz::reader::checkpoint) {
+      const auto s = hfdem_fuzz::seed_checkpoint();
+      seeds.emplace_back(s.begin(), s.end());
+    }
+    for (const auto& s : seeds) {
+      ++inputs;
+      if (!hfdem_fuzz::fuzz_one(kind, s.data(), s.size(), scratch)) ++bad;
+      for (long m = 0; m < mutations; ++m) {
+        const bytes b = mutate(s, g);
+        ++inputs;
+        if (!hfdem_fuzz::fuzz_one(kind, b.data(), b.size(), scratch)) ++bad;
+      }
+    }
+    std::printf("fuzz_replay: %s: %zu seeds\n", dir, seeds.size());
+  }
+  std::printf("fuzz_replay: %zu inputs, %zu refused with an unnamed error\n", inputs, bad);
+  return bad ? 1 : 0;
+}
