@@ -27,6 +27,8 @@
 
 #include <toml++/toml.h>
 
+#include "toml_ascii.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
@@ -92,6 +94,7 @@ inline std::filesystem::path default_fillings_dir() {
 /// \brief Parses filling-file text (`file` names it in messages); strict (file comment).
 inline lab::filling parse_filling(std::string_view text, const std::string& file = "<text>") {
   toml::table doc;
+  example_toml::require_ascii(text, "filling file '" + file + "'");  // toml++ 3.3.0 UB (toml_ascii.hpp)
   try {
     doc = toml::parse(text, file);
   } catch (const toml::parse_error& e) {

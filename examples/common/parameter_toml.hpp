@@ -32,6 +32,8 @@
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/specimen/materials.hpp>
 
+#include "toml_ascii.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
@@ -162,6 +164,7 @@ inline std::string line_context(std::string_view text, std::size_t line_no) {
 inline parameter_file parse_parameter_file(std::string_view text, std::string source = "<text>") {
   parameter_file f;
   f.source = std::move(source);
+  example_toml::require_ascii(text, f.source);  // toml++ 3.3.0 UB (toml_ascii.hpp)
   try {
     f.table = toml::parse(text, f.source);
   } catch (const toml::parse_error& e) {

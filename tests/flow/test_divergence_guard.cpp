@@ -27,9 +27,9 @@ std::string message_of(const an::divergence_limits& lim, const an::divergence_re
 }
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// mortar R3: sigma_H 13.79 MPa, sigma_h 6.89 MPa, T 9.5 MPa
+// mortar R3: sigma_H 13.79 MPa, sigma_h 6.89 MPa, T 3.5 MPa (SPEC §2)
 const an::divergence_reference mortar{.sigma_x_target = 13.79e6, .sigma_y_target = 6.89e6,
-                                      .reference_pressure = an::kirsch_reference_pressure(13.79e6, 6.89e6, 9.5e6)};
+                                      .reference_pressure = an::kirsch_reference_pressure(13.79e6, 6.89e6, 3.5e6)};
 an::flow_step_state calm() {
   return {.step = 7, .time = 2.5, .wellbore_pressure = 12e6, .sigma_x = 13.8e6, .sigma_y = 6.9e6,
           .intact_before = 1000, .broken = 3, .force_ratio = 0.01, .injected = 1e-6, .ledger_error = 1e-18};
@@ -43,8 +43,9 @@ TEST_CASE("divergence guard: P_ref is the Kirsch bound 3 sigma_max - sigma_min +
 }
 
 TEST_CASE("divergence guard: each guard trips past its limit, names itself, the step, the value and the limit") {
-  const an::divergence_limits lim{};
-  const double pref = mortar.reference_pressure;  // 44.98 MPa
+  an::divergence_limits lim{};
+  lim.pressure_rise_fraction = 0.5;  // off by default (divergence_guard.hpp)
+  const double pref = mortar.reference_pressure;  // 37.98 MPa
   CHECK(message_of(lim, mortar, calm()).empty());
 
   auto s = calm();
@@ -55,7 +56,20 @@ TEST_CASE("divergence guard: each guard trips past its limit, names itself, the 
   CHECK(has(m, "divergence guard 'pressure'"));
   CHECK(has(m, "flow step 7"));
   CHECK(has(m, "t = 2.5 s"));
-  CHECK(has(m, "pressure_factor 10"));
+  CHECK(has(m, "pressure_factor 20"));
+  CHECK(message_of(an::divergence_limits{}, mortar, [] {
+          auto r = calm();
+          r.pressure_rise = 1e9;  // no rise limit by default
+          return r;
+        }()).empty());
+
+  s = calm();
+  s.pressure_rise = 0.999 * lim.pressure_rise_fraction * pref;
+  CHECK(message_of(lim, mortar, s).empty());
+  s.pressure_rise = 1.001 * lim.pressure_rise_fraction * pref;
+  CHECK(has(message_of(lim, mortar, s), "divergence guard 'pressure rise'"));
+  s.pressure_rise = -1.5 * pref;  // a fall at breakdown is no divergence
+  CHECK(message_of(lim, mortar, s).empty());
 
   s = calm();
   s.sigma_y = mortar.sigma_y_target + 0.999 * lim.wall_stress_factor * pref;
@@ -109,6 +123,9 @@ TEST_CASE("divergence guard: the limits are validated, naming the field") {
   l.pressure_factor = 1;
   CHECK(refused(l, "divergence.pressure_factor"));
   l = {};
+  l.pressure_rise_fraction = -0.5;
+  CHECK(refused(l, "divergence.pressure_rise_fraction"));
+  l = {};
   l.wall_stress_factor = 0;
   CHECK(refused(l, "divergence.wall_stress_factor"));
   l = {};
@@ -125,7 +142,7 @@ TEST_CASE("divergence guard: the limits are validated, naming the field") {
   CHECK_THROWS_AS(p.validate(), hfdem::invalid_parameter);
 }
 
-TEST_CASE("divergence guard: a flow step of 100 MPa stops the run with a named guard (issue 23 probe)") {
+TEST_CASE("divergence guard: a flow step of 100 MPa stops the run at the pressure-rise guard when it is on (issue 23 probe)") {
   // a 3 cm mortar square as tests/flow/test_injection_compliance.cpp's small rig
   ex::hf_params p{};
   p.sample = {"test", "mortar", 0.03, 6e-3, 0.02, 8e6, 2e6, ex::notch_direction::along_sigma_H, 0.02, 0.15};
@@ -133,6 +150,7 @@ TEST_CASE("divergence guard: a flow step of 100 MPa stops the run with a named g
   p.settle_cycles = 1000;
   p.max_flow_steps = 40;
   p.pressure_step = 1e8;
+  p.divergence.pressure_rise_fraction = 0.5;
   ex::hydraulic_fracture hf(p);
   hf.build();
   std::string what;
@@ -143,14 +161,16 @@ TEST_CASE("divergence guard: a flow step of 100 MPa stops the run with a named g
     what = e.what();
   }
   CAPTURE(what);
-  CHECK(has(what, "divergence guard '"));
-  CHECK(has(what, "flow step " + std::to_string(records)));  // the record of the step is kept
-  CHECK(records < 40);
-  // the same run with the guards off goes on past that step
+  CHECK(has(what, "divergence guard 'pressure rise'"));
+  CHECK(has(what, "flow step 1,"));
+  CHECK(records == 1);  // the record of the step went to the observer first
+  // without the guards the run ends normally (its time cap) on that nonsense
+  const double pref = an::kirsch_reference_pressure(8e6, 2e6, 3.5e6);  // mortar target T 3.5 MPa
   p.divergence.enabled = false;
-  p.max_flow_steps = records + 1;
   ex::hydraulic_fracture free_run(p);
   free_run.build();
   CHECK_NOTHROW(free_run.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {}));
-  CHECK(free_run.records().size() == records + 1);
+  REQUIRE(!free_run.records().empty());
+  CHECK(free_run.records().front().pressure > 0.5 * pref);
+  CHECK(free_run.stop() != ex::hf_stop::running);
 }

@@ -7,6 +7,7 @@
 // named error (readers.hpp). Exit 0 when all were, 1 otherwise (a crash fails the test too).
 //
 //   fuzz_replay CORPUS_DIR SCRATCH_DIR MUTATIONS
+//   fuzz_replay --write-checkpoint-seed PATH      (writes the seed checkpoint for libFuzzer)
 #include "readers.hpp"
 
 #include <algorithm>
@@ -46,6 +47,11 @@ bytes mutate(const bytes& in, std::mt19937_64& g) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--write-checkpoint-seed") {  // corpus/checkpoint/seed.hfdem
+    const auto s = hfdem_fuzz::seed_checkpoint();
+    std::ofstream(argv[2], std::ios::binary).write(reinterpret_cast<const char*>(s.data()), std::streamsize(s.size()));
+    return 0;
+  }
   if (argc != 4) {
     std::fprintf(stderr, "usage: fuzz_replay CORPUS_DIR SCRATCH_DIR MUTATIONS\n");
     return 2;

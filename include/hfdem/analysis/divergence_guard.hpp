@@ -16,8 +16,18 @@
 /// direction, before the wellbore pressure reaches P_ref (a notch, a weak bond or a fluid-filled
 /// fracture only lowers it; after breakdown the pressure falls towards sigma_h).
 ///
-/// - `pressure`: P_w > pressure_factor P_ref (default 10: an order of magnitude above the
-///   pressure that breaks every wall direction).
+/// - `pressure`: P_w > pressure_factor P_ref (default 20). Unconfined, P_ref is T alone, and a
+///   DEM specimen's breakdown lies well above its macroscopic T (the 3 cm unstressed mortar of
+///   tests/flow/test_hf_breakdown_model.cpp breaks down at 20.1 MPa = 5.7 P_ref); 20 leaves a
+///   factor 3.5 over that and catches pressures no rock holds.
+/// - `pressure rise` (off by default, pressure_rise_fraction = 0): P_w rises by more than
+///   pressure_rise_fraction P_ref in one flow step. The staggered coupling is quasi-static
+///   (MODEL.md §8.8): the mechanics follow the pressure only if it changes little in a flow
+///   step (issue 23: pressure_step = 1e8 Pa gave a "breakdown" of 148 MPa in two steps, a rise
+///   of 3.9 P_ref on the first). No default separates that from normal runs: the unstressed
+///   mortar above rises by 5.7 P_ref in one step at its breakdown, the five R3 samples by at
+///   most 0.053 P_ref. The examples refuse such a pressure_step up front (P_b / 20 at most).
+///   Falls are not limited: at breakdown the pressure may drop by P_ref in a step.
 /// - `wall stress`: |sigma_wall - sigma_target| > wall_stress_factor P_ref for the mean stress of
 ///   either pair of servo walls (boundary/servo.hpp). Quasi-statically the fluid adds at most
 ///   its own pressure (<= P_w) to the stress a wall carries; default 3: three times the largest
@@ -51,7 +61,8 @@ namespace hfdem::analysis {
 /// Limits of the divergence guards (file comment). Dimensionless multiples of P_ref or fractions.
 struct divergence_limits {
   bool enabled = true;               ///< false: no guard checks
-  double pressure_factor = 10;       ///< P_w <= this x P_ref [-], > 1
+  double pressure_factor = 20;       ///< P_w <= this x P_ref [-], > 1
+  double pressure_rise_fraction = 0;  ///< rise of P_w in one flow step <= this x P_ref [-], >= 0; 0 = no check
   double wall_stress_factor = 3;     ///< |sigma_wall - target| <= this x P_ref [-], > 0
   double bond_break_fraction = 0.2;  ///< bonds broken in one flow step / bonds intact before it [-], (0, 1]
   double force_ratio_limit = 10;     ///< network force ratio after the mechanical sub-steps [-], > 0
@@ -60,6 +71,8 @@ struct divergence_limits {
   void validate() const {
     require_finite("divergence.pressure_factor", pressure_factor);
     if (!(pressure_factor > 1)) throw_invalid("divergence.pressure_factor", pressure_factor, "(1, inf)");
+    require_non_negative("divergence.pressure_rise_fraction", pressure_rise_fraction);
+    require_finite("divergence.pressure_rise_fraction", pressure_rise_fraction);
     require_positive("divergence.wall_stress_factor", wall_stress_factor);
     require_finite("divergence.wall_stress_factor", wall_stress_factor);
     if (!(bond_break_fraction > 0 && bond_break_fraction <= 1))
@@ -90,6 +103,7 @@ struct flow_step_state {
   std::uint64_t step = 0;            ///< flow step (from 1)
   double time = 0;                   ///< flow time [s]
   double wellbore_pressure = 0;      ///< [Pa]
+  double pressure_rise = 0;          ///< P_w after the step - P_w before it [Pa]
   double sigma_x = 0, sigma_y = 0;   ///< mean wall stresses [Pa]
   std::size_t intact_before = 0;     ///< bonds intact before the step
   std::size_t broken = 0;            ///< bonds broken in the step
@@ -123,6 +137,14 @@ inline void check_divergence(const divergence_limits& lim, const divergence_refe
         detail::fmt("wellbore pressure %.6g Pa exceeds pressure_factor %g x P_ref %.6g Pa = %.6g Pa "
                     "(P_ref = 3 max(sigma_H, sigma_h) - min(sigma_H, sigma_h) + T)",
                     s.wellbore_pressure, lim.pressure_factor, pref, lim.pressure_factor * pref));
+  if (lim.pressure_rise_fraction > 0 && s.pressure_rise > lim.pressure_rise_fraction * pref)
+    detail::divergence_tripped(
+        "pressure rise", s,
+        detail::fmt("wellbore pressure rose by %.6g Pa in one flow step (to %.6g Pa), more than "
+                    "pressure_rise_fraction %g x P_ref %.6g Pa = %.6g Pa: the flow step is far too long for the "
+                    "quasi-static mechanics",
+                    s.pressure_rise, s.wellbore_pressure, lim.pressure_rise_fraction, pref,
+                    lim.pressure_rise_fraction * pref));
   const double wall = lim.wall_stress_factor * pref;
   const char* names[2] = {"sigma_x", "sigma_y"};
   const double got[2] = {s.sigma_x, s.sigma_y}, want[2] = {ref.sigma_x_target, ref.sigma_y_target};

@@ -1021,8 +1021,10 @@ class hydraulic_fracture {
         .sigma_x_target = p_.sample.sigma_H, .sigma_y_target = p_.sample.sigma_h,
         .reference_pressure = analysis::kirsch_reference_pressure(p_.sample.sigma_H, p_.sample.sigma_h, t)};
     const std::size_t broken = rec.cracks - cracks_before;
+    const double p_before = records_.size() >= 2 ? records_[records_.size() - 2].pressure : 0.0;  // rec is last
     analysis::check_divergence(p_.divergence, ref,
                                {.step = step, .time = rec.time, .wellbore_pressure = rec.pressure,
+                                .pressure_rise = rec.pressure - p_before,
                                 .sigma_x = rec.sigma_x, .sigma_y = rec.sigma_y,
                                 .intact_before = sim_.bond_count() + broken, .broken = broken,
                                 .force_ratio = rec.ufr, .injected = rec.injected,
