@@ -7,6 +7,9 @@
 /// inside a malformed number (found by tests/fuzz; UBSan "execution reached an unreachable
 /// program point"). Keys, numbers, material and filling names are ASCII, and the files the
 /// examples write keep their notes in whole-line comments, so no valid file is refused.
+/// A control character (0x00-0x1F but tab, newline and carriage return, and DEL 0x7F) is refused
+/// everywhere, as TOML forbids it: toml++ 3.3.0 fails an internal assertion in parse_key on
+/// DEL in a table header (found by the sanitized fuzz replay).
 #pragma once
 #include <hfdem/core/error.hpp>
 
@@ -18,7 +21,7 @@
 namespace example_toml {
 
 /// invalid_parameter "hfdem: FILE line L, column C: non-ASCII byte 0xNN ..." for the first
-/// non-ASCII byte of `text` outside a whole-line comment.
+/// non-ASCII byte of `text` outside a whole-line comment, or the first control character.
 inline void require_ascii(std::string_view text, const std::string& file) {
   std::size_t line = 1, column = 0;
   bool blank_so_far = true, comment = false;
@@ -33,12 +36,16 @@ inline void require_ascii(std::string_view text, const std::string& file) {
     }
     if (blank_so_far && c == '#') comment = true;
     if (c != ' ' && c != '\t') blank_so_far = false;
-    if (!comment && static_cast<unsigned char>(c) >= 0x80) {
+    const auto u = static_cast<unsigned char>(c);
+    const bool control = (u < 0x20 && c != '\t' && c != '\r') || u == 0x7F;
+    if (control || (!comment && u >= 0x80)) {
       char b[8];
-      std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned>(u));
       throw hfdem::invalid_parameter("hfdem: " + file + " line " + std::to_string(line) + ", column " +
-                                     std::to_string(column) + ": non-ASCII byte " + b +
-                                     " outside a whole-line comment (keys, values and names are ASCII)");
+                                     std::to_string(column) + (control ? ": control character " : ": non-ASCII byte ") +
+                                     b +
+                                     (control ? " (TOML forbids it)"
+                                              : " outside a whole-line comment (keys, values and names are ASCII)"));
     }
   }
 }

@@ -76,14 +76,16 @@ int main(int argc, char** argv) {
       const auto s = hfdem_fuzz::seed_checkpoint();
       seeds.emplace_back(s.begin(), s.end());
     }
-    for (const auto& s : seeds) {
+    // each input is kept in SCRATCH_DIR/last_input first: after a crash it is the one to look at
+    const fs::path last = scratch_dir / "last_input";
+    auto one = [&](const bytes& b) {
+      std::ofstream(last, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
       ++inputs;
-      if (!hfdem_fuzz::fuzz_one(kind, s.data(), s.size(), scratch)) ++bad;
-      for (long m = 0; m < mutations; ++m) {
-        const bytes b = mutate(s, g);
-        ++inputs;
-        if (!hfdem_fuzz::fuzz_one(kind, b.data(), b.size(), scratch)) ++bad;
-      }
+      if (!hfdem_fuzz::fuzz_one(kind, b.data(), b.size(), scratch)) ++bad;
+    };
+    for (const auto& s : seeds) {
+      one(s);
+      for (long m = 0; m < mutations; ++m) one(mutate(s, g));
     }
     std::printf("fuzz_replay: %s: %zu seeds\n", dir, seeds.size());
   }
