@@ -12,6 +12,7 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/kill_and_restart.py
                    --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/restart_hydraulic_fracture
                    --every 120 --stop-option=--stop-after-steps --stop 300 --changed-option=--mech-steps=21
+                   --changed-name mech_steps --other-run-option=--seed=2
                    -- --sample mortar --resolution coarse --pressure-step 0.1e6 --quiet)
   # a natural-fracture run (R4 test 1's scenario, ~1000 discs): joints, formed joints, fracture
   # apertures and the slip baseline of the classifier go through the checkpoint
