@@ -32,6 +32,8 @@
 
 #include <toml++/toml.h>
 
+#include "toml_ascii.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -242,6 +244,7 @@ struct scenario_reader {
 
 /// \brief Parses scenario text (`file` names it in messages); strict (file comment).
 inline scenario parse_scenario(std::string_view text, const std::string& file = "<text>") {
+  example_toml::require_ascii(text, "scenario file '" + file + "'");  // toml++ 3.3.0 UB (toml_ascii.hpp)
   toml::table doc;
   try {
     doc = toml::parse(text, file);

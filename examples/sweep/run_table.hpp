@@ -20,12 +20,16 @@
 #endif
 #include <toml++/toml.h>
 
+#include "../common/toml_ascii.hpp"
+
 #include <hfdem/core/error.hpp>
 #include <hfdem/io/csv.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -206,9 +210,13 @@ inline std::string line_of(const toml::node& n) {
 
 /// Reads a TOML run table: `[grid]` (cartesian product) or `[[run]]` (explicit list).
 inline run_table read_toml_table(const std::string& path, table_defects& bad) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw hfdem::invalid_parameter("hfdem: table '" + path + "' cannot be read");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  example_toml::require_ascii(text, "table '" + path + "'");  // toml++ 3.3.0 UB (toml_ascii.hpp)
   toml::table doc;
   try {
-    doc = toml::parse_file(path);
+    doc = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw hfdem::invalid_parameter("hfdem: table '" + path + "' line " + std::to_string(e.source().begin.line) +
                                    ": " + std::string(e.description()));
