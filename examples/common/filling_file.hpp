@@ -25,9 +25,7 @@
 #include <hfdem/core/error.hpp>
 #include <hfdem/lab/filling.hpp>
 
-#include <toml++/toml.h>
-
-#include "toml_ascii.hpp"
+#include "toml_config.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -17,22 +17,13 @@
 /// Numbers are written in the shortest form that reads back bit-identical (std::to_chars), so a
 /// value read from a file equals the one computed.
 #pragma once
-// toml++ header-only, with floats printed by std::to_chars (shortest round-trip form; its
-// default on GCC is max_digits10 digits through a stream, exact but 0.05 reads 0.050000000000000003).
-#ifndef TOML_HEADER_ONLY
-#define TOML_HEADER_ONLY 1
-#endif
-#ifndef TOML_FLOAT_CHARCONV
-#define TOML_FLOAT_CHARCONV 1
-#endif
-#include <toml++/toml.h>
+#include "toml_config.hpp"
 
 #include <hfdem/core/error.hpp>
 #include <hfdem/experiment/parameter_file.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/specimen/materials.hpp>
 
-#include "toml_ascii.hpp"
 
 #include <algorithm>
 #include <cstdint>

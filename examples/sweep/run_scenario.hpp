@@ -20,13 +20,7 @@
 /// value (shortest round-trip form, then the power of ten in the exponent), so 6.89 MPa becomes
 /// exactly the double nearest 6.89e6 Pa, not 6.89 * 1e6 with its extra rounding.
 #pragma once
-#ifndef TOML_HEADER_ONLY
-#define TOML_HEADER_ONLY 1
-#endif
-#ifndef TOML_FLOAT_CHARCONV
-#define TOML_FLOAT_CHARCONV 1
-#endif
-#include <toml++/toml.h>
+#include "../common/toml_config.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -12,15 +12,8 @@
 /// the row (position and index) and the column of every defect, all of them at once.
 /// How a column becomes a scenario key: run_scenario.hpp.
 #pragma once
-#ifndef TOML_HEADER_ONLY
-#define TOML_HEADER_ONLY 1
-#endif
-#ifndef TOML_FLOAT_CHARCONV
-#define TOML_FLOAT_CHARCONV 1
-#endif
-#include <toml++/toml.h>
+#include "../common/toml_config.hpp"
 
-#include "../common/toml_ascii.hpp"
 
 #include <hfdem/core/error.hpp>
 #include <hfdem/io/csv.hpp>
