@@ -84,14 +84,14 @@ inline void add_hf_options(CLI::App& app, hf_options& o) {
   app.add_option("--volume-cap", o.volume_cap,
                  "|dV|/V booked per flow step, the rest carried (0: none; hydraulic_fracture.hpp)");
   app.add_flag("--no-cavitation-void", o.no_cavitation_void,
-               "plain P >= 0 floor instead of the cavitation void (hydraulic_fracture.hpp)");
+               "plain P >= 0 floor instead of the cavitation void (docs/hydraulic_fracture.md)");
   app.add_flag("--drained-split", o.drained_split,
-               "pressure forces frozen during the mechanical sub-steps (before the undrained split; hydraulic_fracture.hpp)");
+               "pressure forces frozen during the mechanical sub-steps instead of the undrained split (docs/hydraulic_fracture.md)");
   app.add_option("--post-reach-fraction", o.post_reach_fraction,
                  "after the fracture reached a side, run at least this fraction of the elapsed time (default 0.5)");
   app.add_option("--max-post-reach-fraction", o.max_post_reach_fraction,
-                 "... and at most this fraction, stabilised or not (default 4; = --post-reach-fraction: the fixed "
-                 "post-reach time of before)");
+                 "... and at most this fraction, stabilised or not (default 4; = --post-reach-fraction: a fixed "
+                 "post-reach time)");
   app.add_option("--plateau-fraction", o.plateau_fraction,
                  "stabilised pressure: window = this fraction of the post-reach record, (0, 1) (default 0.2)");
   app.add_option("--plateau-drift", o.plateau_drift_tolerance,

@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
         hf.build();
         hf.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
         // breakdown = maximum wellbore pressure (MODEL.md §9) up to the fracture reaching a side,
-        // stabilised pressure after it: the stop rule's settings (hydraulic_fracture.hpp, "Stop")
+        // stabilised pressure after it: the stop rule's settings (docs/hydraulic_fracture.md, "Stop rule")
         const auto& rec = hf.records();
         char name[64];
         std::snprintf(name, sizeof name, "run_%.2fMPa_%.0fdeg.csv", s / 1e6, notches[k]);

@@ -16,7 +16,7 @@
 //       the *_specimen criteria keys, experiment/hf_tension_twin.hpp)
 //
 // The run ends once the wellbore pressure has stabilised after the fracture reached a side
-// (hydraulic_fracture.hpp, "Stop"); summary.json's stop_reason says why it ended, and the
+// (docs/hydraulic_fracture.md, "Stop rule"); summary.json's stop_reason says why it ended, and the
 // stabilised pressure is read with the stop rule's own settings (pressure_event_settings()).
 //
 // --checkpoint-every writes DIR/checkpoint.hfdem (the previous one kept as .prev) every N flow
@@ -415,7 +415,7 @@ int main(int argc, char** argv) {
     // unconfined specimen can split and one pore's volume jump in a step, a spike that is not a
     // breakdown (sandstone2.5, docs/validation.md). The stabilised pressure from the last
     // plateau_fraction of the record after that time. These are the settings of the library's
-    // stop rule on the same series (hydraulic_fracture.hpp, "Stop"), so a run that stopped on
+    // stop rule on the same series (docs/hydraulic_fracture.md, "Stop rule"), so a run that stopped on
     // the plateau rule reports its plateau here.
     const an::pressure_event_params ev_settings = hf.pressure_event_settings();
     const auto ev = an::find_pressure_events(t, P, ev_settings);
@@ -469,7 +469,7 @@ int main(int argc, char** argv) {
     j["stabilised_window_start_s"] = std::isfinite(ev.plateau_window_start) ? json(ev.plateau_window_start) : json();
     j["stabilised_drift_MPa"] = std::isfinite(ev.plateau_drift) ? json(ev.plateau_drift / 1e6) : json();
     j["stabilised_allowed_drift_MPa"] = p.plateau_drift_tolerance * (ev.breakdown_pressure - P[0]) / 1e6;
-    // why the run ended (hydraulic_fracture.hpp, "Stop"), as the experiment's stop rule decided
+    // why the run ended (docs/hydraulic_fracture.md, "Stop rule"), as the experiment's stop rule decided
     const double t_end = t.back(), t_r = hf.reached_time();
     j["stop_reason"] = hf.stop_reason();
     j["post_reach_time_s"] = t_r >= 0 ? json(t_end - t_r) : json();
@@ -566,7 +566,7 @@ int main(int argc, char** argv) {
     j["mechanical_steps"] = double(msum);
     const auto& L = hf.flow().state().ledger;
     j["mass_balance_relative_error"] = std::abs(L.imbalance()) / L.scale();
-    // injected + cavitation void = storage + outflow (hydraulic_fracture.hpp, wellbore ledger)
+    // injected + cavitation void = storage + outflow (docs/hydraulic_fracture.md, wellbore ledger)
     j["wellbore_balance_relative_error"] = std::abs(rec.back().injected + rec.back().wellbore_void -
                                                     rec.back().wellbore_storage - rec.back().wellbore_outflow) /
                                            rec.back().injected;

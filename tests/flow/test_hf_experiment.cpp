@@ -151,7 +151,7 @@ TEST_CASE("hydraulic_fracture: initiation precedes breakdown; injected + void = 
   // breakdown, so the void is 0 here; the void term is still in the balance.)
   CHECK(o.storage > 0);   // both terms are really there
   CHECK(o.outflow > 0);
-  // the stop the experiment reports agrees with its record (hydraulic_fracture.hpp, "Stop")
+  // the stop the experiment reports agrees with its record (docs/hydraulic_fracture.md, "Stop rule")
   MESSAGE("stop " << int(o.stop) << " at t " << o.t_end << " s, reached " << o.t_r << " s");
   REQUIRE(o.stop != ex::hf_stop::running);
   if (o.stop == ex::hf_stop::stabilised) {

@@ -1,120 +1,16 @@
 // SPDX-License-Identifier: MIT
-/// \file The hydraulic-fracturing experiment of SPEC.md §4 (R3; issue 6 items 1-4): a square
-/// bonded specimen of a sample's material (hf_specimen.hpp) confined by servo walls (sigma_H on
-/// x, sigma_h on y, held during injection), aperture parameters from the permeability
-/// calibration (lab/permeameter.hpp, so the matrix has the sample's permeability, or
-/// given), a central wellbore carved out (specimen::carve_wellbore), an optional strength-free
-/// notch along sigma_H or sigma_h (specimen::install_notch; further notch lines through the hole
-/// with extra_notch_angles_deg, e.g. SPEC R3b's 0/90 and +-45 pairs), pore pressure 0 initially and at
-/// the four drained sides, the wellbore a domain of its own volume with the fluid's
-/// compressibility (plus an optional injection-system compliance C, `injection_compliance`:
-/// storage (V_w / K_f + C) dP/dt, implicit_solver's extra compliance, so the time axis can be
-/// matched to a laboratory pump), constant injection rate per unit thickness Q / h_open
-/// (SPEC.md §4, MODEL.md §8.5), viscosity 100 000 cp.
-///
-/// Flow: pipes of intact bonds use the residual-closure law w0 F0 / (F + F0) (MODEL.md §8.3); a
-/// broken bond's pipe persists (pinned contact) and, once its contact carries no compression,
-/// opens as w0 + m_w g (the tensile-gap branch, m_w = 1 by default): fluid follows the fracture.
-/// Notch pipes (smooth joints) take the same law with the joint force and opening.
-///
-/// Schedule (MODEL.md §8.8 quasi-static): per coupled cycle, mechanical steps with density
-/// scaling (MODEL.md §1.5) and local damping under the frozen pressure forces, at least
-/// `mech_steps` and then more in chunks of `mech_steps` until the network force ratio
-/// (specimen::network_force_ratio) is below `ufr_tolerance` or `max_mech_steps` are spent (the
-/// automatic adaptation of N_m asked by §8.8); then one implicit (backward-Euler) flow step of
-/// physical length dt_f. dt_f adapts so that the wellbore pressure changes by about
-/// `pressure_step` per flow step (rigid-hole ramp dP/dt = Q / (V_w / K_f + C) for the first step,
-/// MODEL.md §8.5) and never grows while bonds are breaking. The MODEL.md §8.7 |dV|/V limit
-/// (halve dt_f when some domain's |dV|/V exceeded `max_volume_change`) is available but off by
-/// default: it is an accuracy rule of the explicit scheme; with the implicit solver a short
-/// step isolates a freshly opened pore from the wellbore for that step, so its K_f dV/V term
-/// acts as a stiff spring and the staggered scheme oscillates, while a step long against the
-/// pore's filling time V/(K_f C) lets it follow the wellbore pressure (measured: halving down to
-/// 1e-6 s made the coarse mortar run diverge).
-///
-/// Zero-pressure rule (default): every domain starts saturated at P = 0 (the thesis' dry,
-/// drained specimen) and the P >= 0 floor (MODEL.md §8.4) clips expansion, i.e. the fluid
-/// cavitates. A domain at P <= 0 therefore holds a void, and its mechanical volume change in
-/// the next step does not enter eq. (4-5) (last_volume set to the current volume before the
-/// solve; the solver's ledger stays exact); it is pressurised by inflow only. Without the rule a
-/// cavitated pore that closes again is charged K_f dV/V at once, and the coarse mortar run
-/// diverged (pressures of 10^2 MPa, thousands of shear cracks) at 3 MPa.
-///
-/// Cavitation void (default, `cavitation_void`): the volume the floor adds to a domain
-/// (implicit_solver::floor_added) is that domain's void; the next step books it as a volume
-/// deficit (last_volume lowered by it), so inflow and closure refill it before the pressure rises,
-/// and while a domain has a void its relaxed pressure is 0 (a void has no fluid stiffness, so
-/// nothing needs damping; without this the unconfined sandstone2.5 kept being pushed at 3-6 MPa
-/// by P_r while P = 0). Divergence guard (`volume_change_cap` = 0.02, coupling_params::
-/// max_volume_change): at most |dV| <= 0.02 V booked per flow step, the rest carried, so one
-/// step can raise a fast-closing pore by K_f 0.02 at most (docs/validation.md: it had reached
-/// 1-2 GPa and blown the specimen apart). Both leave the confined breakdowns within 1 %.
-///
-/// Wellbore ledger (issue 6 item 8, hf_record): injected Q dt, storage (V_w / K_f + C) dP + dV_w (dV_w
-/// as the solver booked it), outflow through the wellbore's pipes, and the void: after breakdown
-/// the hole and the fracture open faster than the injection fills them and the floor clips the
-/// wellbore's pressure at 0; the volume that clip adds (implicit_solver::floor_added) is the
-/// cavitation void. injected + void = storage + outflow holds to solver precision for the whole
-/// run (the solver's own ledger books the floor of every domain as floor_added).
-///
-/// Dry pores (option): the specimen is dry and drained (SPEC.md §4). With `dry_pores` every domain
-/// but the wellbore starts dry: held at P = 0 (a sink that stores what flows in and does not
-/// react to its mechanical volume change: it holds air, not fluid). Its inflow is summed; when
-/// it reaches the domain's pore volume the domain is filled and becomes a free (wet) domain of
-/// eq. (4-5) (MODEL.md §8.4) starting at P = 0. The fluid front is the edge of the wet domains,
-/// so the fluid lag needs no pressure threshold. The solver's ledger counts the volume taken by
-/// dry domains as (negative) fixed_supply, so it stays exact. Without this, the implicit solve
-/// gives every domain a tiny positive pressure at once and every closed pore of the matrix acts
-/// as a stiff fluid spring K_f (2R)^2 / V_d on its discs (docs/flow.md).
-///
-/// Relaxed pressure forces: the discs are pushed by P_r, updated after each flow step as
-/// P_r += omega (P - P_r). A crack that opens in the quasi-static mechanics has almost no
-/// stiffness against the opening, while the fluid in it is stiff (K_f dV/V): the staggered
-/// scheme then alternates between an overshooting opening (P drops) and closing (P spikes).
-/// With relaxation the linearised iteration factor is 1 - omega (1 + k_f c) instead of -k_f c
-/// (k_f c = fluid over mechanical stiffness); the equilibrium is unchanged and the forces lag
-/// the pressure by about dt_f / omega. omega = 1 is the plain staggered scheme.
-///
-/// Undrained split (default, `undrained_split`; Kim, Tchelepi & Juanes 2011): during the
-/// mechanical sub-steps a wet domain (free, P > 0, no void) pushes with
-/// undrained_pressure = P_r + K_f (V_ref - V) / V_ref, V_ref its volume at the last flow step,
-/// updated every `undrained_interval` mechanical steps: the fluid is a spring inside the
-/// mechanics, and the flow step then drains it. Without it (the drained split: forces of P_r
-/// frozen for the sub-steps) the coarse 15 cm mortar at 6.89 MPa isotropic, notch 45 deg, seed 1,
-/// oscillated from 50 s on, before any crack: two pores on the wellbore wall breathed by 0.5-5 %
-/// of their volume per flow step (P 0 -> 40 MPa, period about 7 flow steps = 140 mechanical steps
-/// whatever dt_f), the dt_f controller went to its floor and a 75.9 MPa spike broke the wall.
-/// The sub-steps stopped at mech_steps every time (the network force ratio was 1e-3, below
-/// ufr_tolerance), i.e. these pores were not in equilibrium: the P_r forces act as a delayed
-/// spring, and a smaller omega (0.1) made it start earlier (16 s), so per-domain relaxation
-/// factors (Aitken) would not cure it. With the undrained split the same run ramps smoothly
-/// (largest |dV|/V per flow step 1e-4 instead of 5e-3). The hold between updates is a delay
-/// too: tests/flow/test_undrained_split.cpp's scalar piston (k_f c = 20) is stable with an
-/// update every step and not every 5, hence the default 1.
-///
-/// Stop: when a crack that broke after the first crack at the hole (wellbore wall or notch tip,
-/// within r_w + notch length + 2 R_max of the centre) lies within `boundary_margin`
-/// R_max of a side of the box (the fracture reached the boundary, at t_r = reached_time()), the
-/// run continues for at least `post_reach_fraction` t_r and then until the wellbore pressure has
-/// stabilised, at most to (1 + `max_post_reach_fraction`) t_r; or it ends at max_time (only before
-/// reaching: after it the post-reach cap governs) / max_flow_steps. With reach_pressure_drop > 0 only cracks
-/// formed after the pressure peak count, once P fell that fraction below the peak. "Stabilised" is the plateau rule of analysis/pressure_events.hpp
-/// (analysis::stabilised_pressure, the code find_pressure_events uses) on the series (0, 0),
-/// then (time, pressure) of every record, with pressure_event_settings(): breakdown up to t_r,
-/// window = the last `plateau_fraction` of [t_r, t], LS drift over it at most
-/// `plateau_drift_tolerance` times the rise to the breakdown. The examples read the same series
-/// with the same settings, so a run that stopped on the rule reports that stabilised pressure.
-/// The rule reads only the records and t_r (both checkpointed), so a restart decides alike.
-///
-/// Checkpoint / restart (issue 3 item 5, docs/outputs.md): save_checkpoint(path, extra) writes
-/// the simulation ("sim.*"), the coupling ("flow.*") and the experiment's own state ("hf.*":
-/// the parameters as text, vessel, reports, aperture law, wellbore ids and pipes, records,
-/// relaxed pressures and the forces written from them, dry-domain fill, tip tracking, the
-/// boundary detector and the injection loop's cursor: next flow step, dt_f, cumulative ledger,
-/// the volumes of the last step, the box at the start) in one versioned file; restore(path,
-/// extra) instead of build() continues, and inject() then goes on bit-identically to an
-/// uninterrupted run. inject(observer, pause) returns false when pause(*this), asked after
-/// every flow step at a clean loop boundary, said stop.
+/// \file The hydraulic-fracturing experiment of SPEC.md §4 (R3) and §5 (R4): a square bonded
+/// specimen (hf_specimen.hpp) confined by servo walls (sigma_H on x, sigma_h on y), aperture
+/// parameters from the permeability calibration (lab/permeameter.hpp) or given, a central
+/// wellbore with optional notches and natural fractures (hf_natural_fractures.hpp), constant
+/// injection per unit thickness, and the quasi-static staggered hydro-mechanical schedule:
+/// mechanical sub-steps under relaxed / undrained pressure forces, then one implicit flow step
+/// whose length follows the pressure-step control; the zero-pressure rule, cavitation void,
+/// volume-change cap and dry pores keep it stable; divergence guards stop a run that leaves the
+/// physics (analysis/divergence_guard.hpp); stop rule, wellbore ledger and checkpoint.
+/// Every rule, why it is there and what it was measured to do: docs/hydraulic_fracture.md.
+/// The header is over 600 lines because the schedule, its stop rule and its checkpoint share
+/// the loop's state; moving the scheme into flow/ would split it.
 #pragma once
 #include <hfdem/analysis/divergence_guard.hpp>
 #include <hfdem/analysis/fracture_metrics.hpp>
@@ -169,7 +65,7 @@ struct hf_params {
   double injection_rate = spec_injection_rate;   ///< Q [m^3/s] (SPEC.md §4: 0.1 cc/min), > 0
   double fluid_bulk_modulus = spec_fluid_bulk_modulus;  ///< K_f [Pa], > 0
   /// Compliance of the injection system (pump, lines) per metre of thickness [m^3/Pa/m], >= 0,
-  /// added to the wellbore's storage: (V_w / K_f + C) dP/dt (file comment); 0 = none. A
+  /// added to the wellbore's storage: (V_w / K_f + C) dP/dt (docs/hydraulic_fracture.md); 0 = none. A
   /// laboratory system's C_lab [m^3/Pa] enters as C_lab / open_length.
   double injection_compliance = 0;
   double viscosity = spec_viscosity;  ///< mu_f [Pa s], > 0
@@ -182,22 +78,22 @@ struct hf_params {
   /// set beyond the end: the matrix law). Unset: none. A restored run has them from its checkpoint.
   std::function<std::vector<double>(hf_simulation&, const hf_site&)> install_joints{};
   /// Dry specimen (SPEC.md §4): a domain at zero pressure has not been reached by the fluid, so
-  /// its mechanical volume change does not pressurise it (file comment).
+  /// its mechanical volume change does not pressurise it (docs/hydraulic_fracture.md).
   bool dry_pores = false;
-  /// A free domain at P <= 0 ignores its mechanical volume change for the step (file comment).
+  /// A free domain at P <= 0 ignores its mechanical volume change for the step (docs/hydraulic_fracture.md).
   bool zero_pressure_rule = true;
   /// A domain whose pressure the P >= 0 floor clipped keeps the clipped volume as a void that
   /// inflow and closure refill before it is pressurised again, and pushes with P_r = 0 while it
-  /// has one (file comment: cavitation void). false = the plain floor (before issue 6 item 8).
+  /// has one (docs/hydraulic_fracture.md, cavitation void). false = the plain P >= 0 floor.
   bool cavitation_void = true;
   // quasi-static mechanics (MODEL.md §8.8)
   std::uint64_t mech_steps = 20;      ///< minimum mechanical steps per flow step [-], >= 1
   std::uint64_t max_mech_steps = 2000;  ///< cap of mechanical steps per flow step [-], >= mech_steps
   double ufr_tolerance = 1e-2;        ///< network force ratio that ends the mechanical sub-steps [-], > 0
-  double force_relaxation = 0.5;      ///< omega of the relaxed pressure forces [-] in (0, 1] (file comment)
-  /// Undrained split (file comment): during the mechanical sub-steps a wet domain pushes with
+  double force_relaxation = 0.5;      ///< omega of the relaxed pressure forces [-] in (0, 1] (docs/hydraulic_fracture.md)
+  /// Undrained split (docs/hydraulic_fracture.md): during the mechanical sub-steps a wet domain pushes with
   /// P_r + K_f (V_ref - V) / V_ref (V_ref: its volume at the last flow step); false = the drained
-  /// split (pressure forces frozen between flow steps, before issue 6's coupling fix).
+  /// split (pressure forces frozen between flow steps).
   bool undrained_split = true;
   /// Form of the pressure forces on the discs (flow/pressure_forces.hpp, MODEL.md §8.6), used by
   /// both the relaxed and the undrained force paths: edge ("exact", the resultant of the uniform
@@ -212,9 +108,9 @@ struct hf_params {
   /// moved it by 4-9 % (docs/validation.md, coupling time-step convergence).
   double pressure_step = 0.025e6;
   double max_volume_change = 0.05;    ///< |dV|/V per flow step above which dt_f is halved [-], > 0
-  bool limit_volume_change = false;   ///< apply the |dV|/V rule (off: see the file comment)
+  bool limit_volume_change = false;   ///< apply the |dV|/V rule (off: docs/hydraulic_fracture.md, schedule)
   /// |dV|/V booked per flow step and domain, the rest carried to later steps
-  /// (coupling_params::max_volume_change; file comment: divergence guard) [-], >= 0; 0 = none.
+  /// (coupling_params::max_volume_change; docs/hydraulic_fracture.md, volume-change cap) [-], >= 0; 0 = none.
   double volume_change_cap = 0.02;
   double max_dt_growth = 4.0;         ///< dt_f never exceeds this times the ramp step [-], >= 1
   double min_flow_fraction = 1e-3;    ///< smallest dt_f / ramp step [-], > 0
@@ -222,14 +118,14 @@ struct hf_params {
   double boundary_margin = 2.0;       ///< "reached the boundary": crack within this x R_max of a side [-], > 0
   /// A side counts as reached only by cracks formed after the wellbore pressure fell this
   /// fraction below its running peak [-], in [0, 1); 0 = any crack after the first wellbore
-  /// crack (file comment: stop). Natural-fracture runs use 0.1 (common/hf_scenario.hpp): shear
+  /// crack (docs/hydraulic_fracture.md, stop). Natural-fracture runs use 0.1 (common/hf_scenario.hpp): shear
   /// cracks along a stressed natural fracture can reach a side before breakdown.
   double reach_pressure_drop = 0;
   double post_reach_fraction = 0.5;   ///< continue at least this fraction of the elapsed time after reaching [-], >= 0
   /// Stop at the latest this fraction of the elapsed time after reaching, stabilised or not [-],
-  /// >= post_reach_fraction (= post_reach_fraction: the fixed post-reach time of before).
+  /// >= post_reach_fraction (= post_reach_fraction: a fixed post-reach time).
   double max_post_reach_fraction = 4.0;
-  /// Plateau rule (file comment: stop): window = this fraction of the post-reach time [-], (0, 1).
+  /// Plateau rule (docs/hydraulic_fracture.md, stop): window = this fraction of the post-reach time [-], (0, 1).
   double plateau_fraction = analysis::pressure_event_params{}.plateau_fraction;
   /// Plateau rule: allowed LS drift over the window / pressure rise to breakdown [-], (0, 1).
   double plateau_drift_tolerance = analysis::pressure_event_params{}.plateau_drift_tolerance;
@@ -312,7 +208,7 @@ struct hf_params {
 };
 
 /// \brief The pressure a wet domain's fluid exerts between flow steps under the undrained split
-/// (file comment) [Pa]: the relaxed pressure p_r plus the undrained response of the fluid to the
+/// (docs/hydraulic_fracture.md) [Pa]: the relaxed pressure p_r plus the undrained response of the fluid to the
 /// pore's volume change since the last flow step, K_f (V_ref - V) / V_ref (MODEL.md §8.4 eq.
 /// (4-5) without flow), floored at 0 (the fluid cavitates).
 inline double undrained_pressure(double p_r, double v_ref, double v, double k_f) {
@@ -320,7 +216,7 @@ inline double undrained_pressure(double p_r, double v_ref, double v, double k_f)
   return std::max(0.0, p_r + k_f * (v_ref - v) / v_ref);
 }
 
-/// Why inject() ended (file comment, "Stop").
+/// Why inject() ended (docs/hydraulic_fracture.md "Stop rule").
 enum class hf_stop : std::uint8_t {
   running = 0,         ///< not finished (or paused)
   stabilised = 1,      ///< reached a side, then the wellbore pressure stabilised
@@ -345,7 +241,7 @@ struct hf_record {
   double wellbore_storage = 0;      ///< cumulative (V_w / K_f + C) dP + dV_w [m^3] (C: injection_compliance)
   double wellbore_outflow = 0;      ///< cumulative flow from the wellbore into the specimen [m^3]
   /// Cumulative fluid volume the P >= 0 floor added to the wellbore [m^3] (its cavitation void,
-  /// file comment): injected + wellbore_void = wellbore_storage + wellbore_outflow.
+  /// docs/hydraulic_fracture.md): injected + wellbore_void = wellbore_storage + wellbore_outflow.
   double wellbore_void = 0;
   double boundary_outflow = 0;      ///< cumulative outflow into the drained sides [m^3]
   double max_volume_change = 0;     ///< largest |dV|/V of the step [-]
@@ -422,8 +318,8 @@ class hydraulic_fracture {
         .wellbore_point = vec<dim2, double>(centre_.x, centre_.y),
         .wellbore_rate = p_.injection_rate / p_.sample.open_length,  // SPEC.md §4: per unit thickness
     };
-    cp.apply_forces = false;  // written here from the relaxed pressures (file comment)
-    cp.max_volume_change = p_.volume_change_cap;  // divergence guard (file comment)
+    cp.apply_forces = false;  // written here from the relaxed pressures (docs/hydraulic_fracture.md)
+    cp.max_volume_change = p_.volume_change_cap;  // divergence guard (docs/hydraulic_fracture.md)
     flow_ = std::make_unique<coupling>(sim_, cp, law_, flow::sub_cycled{.n_mech = p_.mech_steps});
     apply_injection_compliance();
     const auto& net = flow_->network();
@@ -453,7 +349,7 @@ class hydraulic_fracture {
   }
 
   /// \brief Injects until the fracture reached a side and the wellbore pressure stabilised after
-  /// it (file comment: stop; or a cap); observer(*this, record) is called after every flow step.
+  /// it (docs/hydraulic_fracture.md "Stop rule"; or a cap); observer(*this, record) is called after every flow step.
   template <class Observer>
   void inject(Observer&& observer) {
     inject(observer, [](const hydraulic_fracture&) { return false; });
@@ -513,7 +409,7 @@ class hydraulic_fracture {
         auto& st = cf.state();
         for (std::size_t d = 0; d < net.num_domains(); ++d) {
           if (st.fixed[d]) continue;
-          if (void_[d] > 0) st.last_volume[d] -= void_[d];  // file comment: the void is refilled first
+          if (void_[d] > 0) st.last_volume[d] -= void_[d];  // the void is refilled first (docs/hydraulic_fracture.md)
           else if (rule && d != wb && !(st.pressure[d] > 0)) st.last_volume[d] = net.volume(d);  // zero-pressure rule
         }
       }
@@ -528,9 +424,9 @@ class hydraulic_fracture {
       write_relaxed_forces();
       v_ref_.assign(net.volumes().begin(), net.volumes().end());  // undrained split reference
       const double p_new = cf.state().pressure[wb];
-      // ledger of the wellbore (issue 6 item 8: injected + void = storage + flow into the
+      // ledger of the wellbore (injected + void = storage + flow into the
       // specimen); dV_w as the solver booked it (last_volume moves by it; a |dV|/V cap may
-      // carry part of it), the void from the solver's floor (file comment)
+      // carry part of it), the void from the solver's floor (docs/hydraulic_fracture.md)
       const double vw = net.volume(wb);
       rec.injected += q_src * dt;
       rec.wellbore_storage +=
@@ -578,7 +474,7 @@ class hydraulic_fracture {
       if (reached_time_ < 0 && first_wb_crack_ != npos && crack_near_boundary(box0, reach_scan_from()))
         reached_time_ = rec.time;
       if (reached_time_ >= 0 && rec.time >= reached_time_ * (1 + p_.post_reach_fraction)) {
-        const bool stabilised = pressure_stabilised();  // file comment: stop
+        const bool stabilised = pressure_stabilised();  // docs/hydraulic_fracture.md, stop rule
         if (stabilised || rec.time >= reached_time_ * (1 + p_.max_post_reach_fraction)) {
           cur.stop = stabilised ? hf_stop::stabilised : hf_stop::post_reach_cap;
           break;
@@ -588,7 +484,7 @@ class hydraulic_fracture {
         cur.stop = hf_stop::time_cap;
         break;
       }
-      // next flow step (file comment)
+      // next flow step (docs/hydraulic_fracture.md)
       const double dp = std::abs(p_new - p_old);
       double next = dp > 0 ? dt * std::clamp(p_.pressure_step / dp, 0.5, 2.0) : 2 * dt;
       if (rec.cracks > cracks_before) next = std::min(next, dt);
@@ -602,7 +498,7 @@ class hydraulic_fracture {
     return true;
   }
 
-  // ---- checkpoint / restart (file comment) ------------------------------------------------
+  // ---- checkpoint / restart (docs/hydraulic_fracture.md) ------------------------------------------------
 
   /// Version of the "hf.*" sections; bump it when their layout or meaning changes.
   /// 2: hf_record::wellbore_void, "hf.void"; 3: "hf.vref"; 4: hf_record::shear_tensile_side
@@ -702,7 +598,7 @@ class hydraulic_fracture {
     num("force_relaxation", p_.force_relaxation);
     num("undrained_split", p_.undrained_split);
     num("undrained_interval", double(p_.undrained_interval));
-    if (p_.pressure_force != flow::pressure_force_form::edge)  // the edge form's text as before
+    if (p_.pressure_force != flow::pressure_force_form::edge)  // the edge form keeps its original parameter text
       t += "pressure_force_form=" + std::string(flow::pressure_force_form_name(p_.pressure_force)) + " ";
     num("settle_cycles", double(p_.settle_cycles));
     num("pressure_step", p_.pressure_step);
@@ -783,7 +679,7 @@ class hydraulic_fracture {
     }
   }
   /// Settings of analysis::find_pressure_events / stabilised_pressure for pressure_series(),
-  /// as the stop rule reads it (file comment: stop):
+  /// as the stop rule reads it (docs/hydraulic_fracture.md, stop):
   /// plateau_fraction and plateau_drift_tolerance of the parameters and, once the fracture
   /// reached a side, breakdown_before_time = plateau_start_time = reached_time().
   analysis::pressure_event_params pressure_event_settings() const {
@@ -947,7 +843,7 @@ class hydraulic_fracture {
     applied_.assign(net.num_domains(), 0.0);
   }
 
-  // The injection system's compliance as the solver's extra storage of the wellbore (file comment).
+  // The injection system's compliance as the solver's extra storage of the wellbore (docs/hydraulic_fracture.md).
   void apply_injection_compliance() {
     if (!(p_.injection_compliance > 0)) return;
     std::vector<double> c(flow_->network().num_domains(), 0.0);
@@ -955,7 +851,7 @@ class hydraulic_fracture {
     flow_->solver().set_extra_compliance(c);
   }
   // Dry domains (held at 0) collect their inflow; a domain whose inflow reached its pore volume
-  // is filled: from then on a free (wet) domain of eq. (4-5) (file comment).
+  // is filled: from then on a free (wet) domain of eq. (4-5) (docs/hydraulic_fracture.md).
   void fill_dry_domains(double dt) {
     auto& st = flow_->state();
     const auto& net = flow_->network();
@@ -980,7 +876,7 @@ class hydraulic_fracture {
     const auto& st = flow_->state();
     for (std::size_t d = 0; d < relaxed_.size(); ++d) {
       relaxed_[d] += p_.force_relaxation * (st.pressure[d] - relaxed_[d]);
-      if (void_[d] > 0) relaxed_[d] = 0;   // a cavitated domain has no pressure to lag (file comment)
+      if (void_[d] > 0) relaxed_[d] = 0;   // a cavitated domain has no pressure to lag (docs/hydraulic_fracture.md)
     }
     write_forces(relaxed_);
   }
@@ -996,7 +892,7 @@ class hydraulic_fracture {
     std::swap(force_, scratch_);
   }
   // n mechanical steps; with the undrained split the pressure forces follow the pore volumes
-  // every undrained_interval steps (file comment).
+  // every undrained_interval steps (docs/hydraulic_fracture.md).
   void run_mechanics(std::uint64_t n) {
     if (!p_.undrained_split) {
       sim_.run(n);
@@ -1071,7 +967,7 @@ class hydraulic_fracture {
       rec.front[k] = g.wing[k].cracks ? analysis::fluid_front(wet, centre_, g.wing[k].azimuth, 2 * r_max_) : 0.0;
     }
   }
-  // The plateau rule of the stop (file comment), on the series the examples read; the series is
+  // The plateau rule of the stop (docs/hydraulic_fracture.md), on the series the examples read; the series is
   // refilled in a kept buffer (called every flow step after reaching: no allocation once grown).
   bool pressure_stabilised() const {
     auto& s = stabilised_scratch_;
@@ -1117,7 +1013,7 @@ class hydraulic_fracture {
   std::vector<hf_record> records_;
   mutable pressure_series_t stabilised_scratch_;  ///< pressure_stabilised()'s buffer
   std::vector<double> relaxed_, filled_;
-  std::vector<double> void_;   ///< cavitation void per domain [m^3] (file comment)
+  std::vector<double> void_;   ///< cavitation void per domain [m^3] (docs/hydraulic_fracture.md)
   std::vector<double> v_ref_;  ///< domain volumes at the last flow step [m^3] (undrained split)
   std::vector<double> applied_;  ///< scratch: pressures the undrained split applies [Pa]
   std::vector<std::size_t> wet_domains_;  ///< scratch: domains the undrained split stiffens
