@@ -357,6 +357,26 @@ int main(int argc, char** argv) {
     fs::create_directories(fs::path(out) / "vtk");
     io::vtk_series vtk = resumed ? io::vtk_series(fs::path(out) / "vtk", {.snapshots = vtk_count, .time_s = hf.flow().flow_time()})
                                  : io::vtk_series(fs::path(out) / "vtk");
+    // the natural-fracture joints' state with every snapshot (vtk/natural_fractures.pvd)
+    std::optional<io::pvd_writer> nf_pvd;
+    if (nf.on() && vtk_every > 0) {
+      const std::string path = (fs::path(out) / "vtk" / "natural_fractures.pvd").string();
+      if (resumed)
+        nf_pvd.emplace(path, io::pvd_options{.resume = true, .keep_until_s = hf.flow().flow_time()});
+      else
+        nf_pvd.emplace(path);
+    }
+    // one VTK snapshot: the simulation's series and, with natural fractures, the joints' state
+    // under the same number (natural_fractures_NNNNNN.vtp beside particles_NNNNNN.vtp)
+    auto snapshot = [&](const ex::hydraulic_fracture& h, double time) {
+      vtk.write(h.sim(), time);
+      if (!nf_pvd) return;
+      char name[48];
+      std::snprintf(name, sizeof name, "natural_fractures_%06zu.vtp", vtk.snapshots() - 1);
+      const std::string file = (fs::path(out) / "vtk" / name).string();
+      example_nf::write_joints_vtp(h, example_nf::joint_states(h, nf), file, time);
+      nf_pvd->add(time, file);
+    };
     const auto csv = ck::series_csv(out + "/pressure_time.csv",
                        {"time_s", "wellbore_pressure_MPa", "dt_s", "cracks", "cracks_tensile", "cracks_shear",
                         "wellbore_cracks", "mech_steps", "force_ratio", "sigma_x_MPa", "sigma_y_MPa", "injected_m3",
@@ -364,7 +384,7 @@ int main(int argc, char** argv) {
                         "front0_m", "front1_m", "max_dV_over_V", "wellbore_void_m3", "cracks_shear_tensile_side"},
                        resumed, csv_at);
     std::size_t n = hf.records().size();
-    if (!resumed) vtk.write(hf.sim(), 0.0);
+    if (!resumed) snapshot(hf, 0.0);
     ck::checkpoint_schedule schedule(ck_every);
     schedule.resume(hf.flow().flow_time());
     auto pause = [&](const ex::hydraulic_fracture&) {
@@ -392,7 +412,7 @@ int main(int argc, char** argv) {
         f_peak = capture(h);
       }
       ++n;
-      if (vtk_every > 0 && n % vtk_every == 0) vtk.write(h.sim(), r.time);
+      if (vtk_every > 0 && n % vtk_every == 0) snapshot(h, r.time);
       if (!quiet && n % 50 == 0)
         std::fprintf(stderr, "  step %zu  t = %.4g s  P = %.4g MPa  cracks %zu  mech %llu  ufr %.2g\n", n, r.time,
                      r.pressure / 1e6, r.cracks, (unsigned long long)r.mech_steps, r.ufr);
@@ -403,7 +423,7 @@ int main(int argc, char** argv) {
                    sample.c_str(), (unsigned long long)hf.flow_steps(), ckpt_path.c_str());
       return example_exit::stopped;
     }
-    vtk.write(hf.sim(), hf.flow().flow_time());
+    snapshot(hf, hf.flow().flow_time());
     csv->close();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double t_inject = wall - t_build;

@@ -114,9 +114,10 @@ inline json rebound_json(const std::array<an::wing_interaction, 2>& w) {
 
 /// vtk/natural_fractures.vtp: one line (disc centre to disc centre) per natural-fracture joint
 /// contact; cell arrays fracture, bonded (1 intact), bond_broken, slip_m (since the injection
-/// started), at_slip_limit, opening_m (along n_j), normal_force_N, pressure_Pa.
+/// started), at_slip_limit, opening_m (along n_j), normal_force_N, pressure_Pa. With a `time`
+/// [s] the file carries it (TimeValue), as the snapshots of vtk/natural_fractures.pvd do.
 inline void write_joints_vtp(const ex::hydraulic_fracture& hf, const std::vector<ex::nf_joint_state>& joints,
-                             const std::filesystem::path& path) {
+                             const std::filesystem::path& path, double time = std::nan("")) {
   const auto& ps = hf.sim().particles;
   std::vector<double> pts;
   for (std::size_t i = 0; i < ps.size(); ++i) pts.insert(pts.end(), {double(ps.position[i].x()), double(ps.position[i].y()), 0.0});
@@ -137,6 +138,7 @@ inline void write_joints_vtp(const ex::hydraulic_fracture& hf, const std::vector
     pr.push_back(j.sample.pressure);
   }
   hfdem::io::vtk_polydata vp;
+  if (std::isfinite(time)) vp.set_time(time);
   vp.set_points(std::span<const double>(pts), 3);
   vp.set_lines(std::span<const std::int64_t>(off), std::span<const std::int64_t>(conn));
   vp.add_cell_array("fracture", fr);

@@ -35,7 +35,15 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
                    --work ${CMAKE_CURRENT_BINARY_DIR}/vtk_client_hydraulic_fracture
                    -- $<TARGET_FILE:hydraulic_fracture> --sample mortar --rmin 1.3e-3 --pressure-step 0.5e6
                       --vtk-every 5 --max-post-reach-fraction 0.5 --quiet)
+  # a natural-fracture scenario adds vtk/natural_fractures.pvd (the joints' state per snapshot)
+  add_test(NAME "io: hydraulic_fracture natural-fracture .pvd series resolve and open in vtkXMLPolyDataReader for any --out"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_vtk_client.py
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/vtk_client_hydraulic_fracture_nf
+                   -- $<TARGET_FILE:hydraulic_fracture> --scenario ${PROJECT_SOURCE_DIR}/examples/scenarios/r4_test1.toml
+                      --rmin 1.2e-3 --pressure-step 0.5e6 --no-specimen-tension --vtk-every 5
+                      --max-post-reach-fraction 0.5 --quiet)
   set_tests_properties("io: rock_specimen .pvd entries resolve and open in vtkXMLPolyDataReader for any --out"
                        "io: hydraulic_fracture .pvd entries resolve and open in vtkXMLPolyDataReader for any --out"
+                       "io: hydraulic_fracture natural-fracture .pvd series resolve and open in vtkXMLPolyDataReader for any --out"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
