@@ -188,14 +188,7 @@ inline std::string filling_toml(const lab::filling& f, std::string_view comment 
   for (double t : f.per_seed) per.push_back(t / 1e6);
   l.insert("per_seed_MPa", per);
   toml::table doc{{"name", f.name}, {"smooth_joint", j}, {"lap_shear", l}};
-  std::ostringstream os;
-  for (std::size_t pos = 0; pos < comment.size();) {
-    const std::size_t eol = std::min(comment.find('\n', pos), comment.size());
-    os << "# " << comment.substr(pos, eol - pos) << "\n";
-    pos = eol + 1;
-  }
-  os << toml::toml_formatter(doc, toml::format_flags::none) << "\n";
-  return os.str();
+  return example_toml::toml_text(doc, comment);
 }
 
 /// Writes filling_toml(f, comment) to `path` (directories created).

@@ -398,14 +398,7 @@ inline std::string scenario_toml(const scenario& s, std::string_view comment = {
     }
     doc.insert("fracture_set", a);
   }
-  std::ostringstream os;
-  for (std::size_t pos = 0; pos < comment.size();) {
-    const std::size_t eol = std::min(comment.find('\n', pos), comment.size());
-    os << "# " << comment.substr(pos, eol - pos) << "\n";
-    pos = eol + 1;
-  }
-  os << toml::toml_formatter(doc, toml::format_flags::none) << "\n";
-  return os.str();
+  return example_toml::toml_text(doc, comment);
 }
 
 /// Writes scenario_toml(s, comment) to `path` (directories created; invalid_parameter when it cannot).

@@ -13,3 +13,25 @@
 #include <toml++/toml.h>
 
 #include "toml_ascii.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+namespace example_toml {
+
+/// `doc` as TOML text after `comment` as whole-line comments ("# " per line), so what the
+/// examples write keeps its notes where the ASCII check allows any text.
+inline std::string toml_text(const toml::table& doc, std::string_view comment) {
+  std::ostringstream os;
+  for (std::size_t pos = 0; pos < comment.size();) {
+    const std::size_t eol = std::min(comment.find('\n', pos), comment.size());
+    os << "# " << comment.substr(pos, eol - pos) << "\n";
+    pos = eol + 1;
+  }
+  os << toml::toml_formatter(doc, toml::format_flags::none) << "\n";
+  return os.str();
+}
+
+}  // namespace example_toml
