@@ -3,9 +3,11 @@
 #include <doctest/doctest.h>
 
 #include <hfdem/analysis/fracture_metrics.hpp>
+#include <hfdem/core/crack_log.hpp>
 #include <hfdem/core/error.hpp>
 #include <hfdem/core/random.hpp>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -83,4 +85,31 @@ TEST_CASE("fracture_length_history: wing tips grow with the crack times") {
   const std::vector<double> bad = {1, 2};
   CHECK_THROWS_WITH_AS(fracture_length_history(pts, bad, c, 0.0, rw, t), doctest::Contains("crack_times"),
                        hfdem::invalid_parameter);
+}
+
+// Issue 20/21: the stop rule's "reached a side" counts matrix cracks only. A broken filling of a
+// natural fracture at a side (on_joint, as the R5b set members' fillings broke where they cut the
+// edges) must not end the injection; a matrix crack at the same place must.
+TEST_CASE("matrix_crack_near_boundary: a broken filling at a side is not the fracture reaching it") {
+  using event = hfdem::crack_event<hfdem::dim2, double>;
+  struct box { double x0, x1, y0, y1; } b{0.0, 0.10, 0.0, 0.05};
+  const double margin = 2e-3;
+  auto at = [](double x, double y, bool on_joint) {
+    event e;
+    e.position = hfdem::vec<hfdem::dim2, double>(x, y);
+    e.on_joint = on_joint;
+    return e;
+  };
+  std::vector<event> ev{at(0.050, 0.025, false), at(0.0995, 0.030, true), at(0.020, 0.0492, true)};
+  CHECK_FALSE(matrix_crack_near_boundary(ev, b, margin, 0));  // fillings 0.5 mm and 0.8 mm from a side
+  ev.push_back(at(0.0505, 0.0015, false));                    // a matrix crack 1.5 mm from the bottom
+  CHECK(matrix_crack_near_boundary(ev, b, margin, 0));
+  CHECK_FALSE(matrix_crack_near_boundary(ev, b, margin, 4));  // only from index 4 on (nothing there)
+  CHECK_FALSE(matrix_crack_near_boundary(ev, b, 1.4e-3, 0));  // 1.5 mm is not closer than 1.4 mm
+  // each side, with the filling flag off, just inside the margin
+  const std::array<std::array<double, 2>, 4> near_sides{{{0.0015, 0.02}, {0.0985, 0.02}, {0.05, 0.0015}, {0.05, 0.0485}}};
+  for (const auto& p : near_sides) {
+    CHECK(matrix_crack_near_boundary(std::vector<event>{at(p[0], p[1], false)}, b, margin, 0));
+    CHECK_FALSE(matrix_crack_near_boundary(std::vector<event>{at(p[0], p[1], true)}, b, margin, 0));
+  }
 }

@@ -2,8 +2,9 @@
 /// \file Geometry of a hydraulic fracture from its crack positions (SPEC.md §4 outputs; issue 6
 /// item 3): the fracture axis (principal direction of the crack positions about the wellbore
 /// centre), the split into two wings, each wing's azimuth, tip distance and the fluid lag
-/// (tip minus fluid front), and fracture length against time. Plain points in, numbers out; no
-/// threshold is tuned to a sample. Angles [rad] counter-clockwise from +x (sigma_H direction of
+/// (tip minus fluid front), fracture length against time, and whether a matrix crack has
+/// reached a side of the specimen. Plain points in, numbers out; no threshold is tuned to a
+/// sample. Angles [rad] counter-clockwise from +x (sigma_H direction of
 /// the experiment), lengths [m], times [s].
 ///
 /// Definitions:
@@ -161,6 +162,23 @@ inline std::vector<double> fracture_length_history(std::span<const point2> pts, 
     out[q] = std::max(0.0, tip[0] - r_w) + std::max(0.0, tip[1] - r_w);
   }
   return out;
+}
+
+/// \brief The stop rule's "reached a side" (docs/hydraulic_fracture.md "Stop rule"): whether a
+/// crack of `events` (core/crack_log.hpp crack_event) from index `from` on lies closer than
+/// `margin` [m] to a side of the box `b` (members x0, x1, y0, y1 [m]). Only matrix cracks count:
+/// a broken natural-fracture filling (crack_event::on_joint) where a fracture meets a side is not
+/// the hydraulic fracture reaching it (issue 21: the R5b set members cut the specimen's edges
+/// and their fillings broke in shear there seconds after breakdown, ending the runs early).
+template <class Event, class Box>
+bool matrix_crack_near_boundary(const std::vector<Event>& events, const Box& b, double margin, std::size_t from) {
+  for (std::size_t k = from; k < events.size(); ++k) {
+    const auto& e = events[k];
+    if (e.on_joint) continue;
+    const double x = double(e.position[0]), y = double(e.position[1]);
+    if (x - b.x0 < margin || b.x1 - x < margin || y - b.y0 < margin || b.y1 - y < margin) return true;
+  }
+  return false;
 }
 
 }  // namespace hfdem::analysis

@@ -613,14 +613,8 @@ class hydraulic_fracture {
     return std::max(first_wb_crack_, records_[peak].cracks);
   }
   bool crack_near_boundary(const specimen::vessel_box& b, std::size_t from) const {
-    const double m = p_.boundary_margin * r_max_;
-    const auto& ev = sim_.cracks.events;
-    for (std::size_t k = from; k < ev.size(); ++k) {
-      const auto& e = ev[k];
-      const double x = double(e.position[0]), y = double(e.position[1]);
-      if (x - b.x0 < m || b.x1 - x < m || y - b.y0 < m || b.y1 - y < m) return true;
-    }
-    return false;
+    // only matrix cracks: a broken natural-fracture filling at a side is not the fracture reaching it
+    return analysis::matrix_crack_near_boundary(sim_.cracks.events, b, p_.boundary_margin * r_max_, from);
   }
 
   hf_params p_;
