@@ -8,7 +8,10 @@
 // initial pore pressure 0.1 MPa, residual-closure apertures (w0 = 1 um, F0 = 1 kN), K_f = 1e7 Pa
 // (the fluid spring K_f (2R)^2 / V_d stays well below the contact stiffness, so the staggered
 // cycles stay stable for as many iterations as the benchmark takes).
-// The implicit runs use implicit_solver's default (pcg); the *_direct ones its LDL^T solve.
+// The implicit runs use implicit_solver's default (pcg_ldlt); the *_direct ones its LDL^T solve.
+// The BM_flow_step_* runs repeat a flow step on the same disc positions (invalidate_geometry:
+// the geometry is recomputed, but the matrix of every step is the same); the *_moved ones make
+// one untimed mechanical step before each flow step.
 // Run: build/bench/bench_coupled --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Against another build, side by side: bench/side_by_side.py bench OLD/bench_coupled NEW/bench_coupled
 #include <benchmark/benchmark.h>
@@ -141,6 +144,7 @@ void solve_counters(benchmark::State& state, Flow& flow) {
   const double n = double(std::max<std::uint64_t>(s.steps, 1));
   state.counters["cg_iterations"] = double(s.cg_iterations) / n;
   state.counters["fallbacks"] = double(s.fallbacks);
+  if constexpr (requires { s.factorisations; }) state.counters["factorisations"] = double(s.factorisations) / n;
 }
 
 void BM_flow_step_implicit(benchmark::State& state) {
@@ -166,6 +170,30 @@ void BM_flow_step_implicit_direct(benchmark::State& state) {
   counters(state, *r.sim, r.flow->network());
 }
 BENCHMARK(BM_flow_step_implicit_direct)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The flow steps above with one mechanical step (not timed) before each: the discs moved, so the
+// apertures and conductances are those of a new configuration (on this specimen 2-7 % of the
+// pipes switch between the compression and the open branch of the residual-closure law every
+// mechanical step: bonded neighbours with a gap near zero normal force, docs/flow.md).
+template <class Rig>
+void flow_step_after_mech(benchmark::State& state, Rig& r, double dt) {
+  one_thread();
+  if constexpr (requires { r.flow->solver().reset_stats(); }) r.flow->solver().reset_stats();
+  for (auto _ : state) {
+    state.PauseTiming();
+    r.sim->step();
+    state.ResumeTiming();
+    r.flow->flow_step(dt > 0 ? dt : r.sim->dt);
+  }
+  counters(state, *r.sim, r.flow->network());
+  if constexpr (requires { r.flow->solver().stats(); }) solve_counters(state, *r.flow);
+}
+void BM_flow_step_explicit_moved(benchmark::State& state) { flow_step_after_mech(state, explicit_lock(), 0); }
+BENCHMARK(BM_flow_step_explicit_moved)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_flow_step_implicit_moved(benchmark::State& state) { flow_step_after_mech(state, implicit_sub(), 1e-4); }
+BENCHMARK(BM_flow_step_implicit_moved)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_flow_step_implicit_direct_moved(benchmark::State& state) { flow_step_after_mech(state, implicit_sub_direct(), 1e-4); }
+BENCHMARK(BM_flow_step_implicit_direct_moved)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The implicit solve alone (pcg at its default tolerance, or direct) for flow steps of
 // dt = Arg x 1e-6 s: CG iterations grow as sqrt(dt / dt_explicit) (implicit_solver.hpp).

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// implicit_solver's preconditioned conjugate gradients (implicit_method::pcg, the default)
+// implicit_solver's preconditioned conjugate gradients (implicit_method::pcg_ldlt, the default,
+// preconditioned by an earlier step's LDL^T factor; implicit_method::pcg, by the diagonal)
 // against its direct LDL^T solve: the same pressures within the tolerance's bound, the ledger
-// balanced, a step that does not converge falls back to the direct solve and reports it.
+// balanced, a step that does not converge falls back to the direct solve and reports it, the
+// factor is reused while the matrix changes little and its restored copy continues bit for bit.
 #include <doctest/doctest.h>
 
 #include <hfdem/flow/aperture/residual_closure.hpp>
@@ -111,5 +113,100 @@ TEST_CASE("implicit_params are validated") {
   CHECK_THROWS_AS(implicit_solver<double>({.tolerance = 1e-2}), hfdem::invalid_parameter);
   CHECK_THROWS_AS(implicit_solver<double>({.tolerance = std::nan("")}), hfdem::invalid_parameter);
   CHECK_THROWS_AS(implicit_solver<double>({.max_iterations = 0}), hfdem::invalid_parameter);
+  CHECK_THROWS_AS(implicit_solver<double>({.refactor_iterations = 0}), hfdem::invalid_parameter);
   CHECK_NOTHROW(implicit_solver<double>({.tolerance = 1e-3, .max_iterations = 1}));
+  CHECK_NOTHROW(implicit_solver<double>({.refactor_iterations = 1}));
+}
+
+namespace {
+// Scales every conductance by 1 + amplitude u, u uniform in [-1, 1] (the matrix of the next step
+// differs from the factorised one by up to that ratio per pipe).
+void perturb(flow_state<double>& st, hfdem::rng& g, double amplitude) {
+  for (double& c : st.conductance) c *= 1 + amplitude * hfdem::uniform(g, -1, 1);
+}
+}  // namespace
+
+TEST_CASE("implicit pcg_ldlt: conductances changing 2 % per step reuse the factor, pressures as the direct solve's") {
+  pcg_case c;
+  implicit_solver<double> cg({.method = implicit_method::pcg_ldlt, .tolerance = 1e-8});
+  implicit_solver<double> lu({.method = implicit_method::direct});
+  REQUIRE(implicit_solver<double>().parameters().method == implicit_method::pcg_ldlt);   // the default
+  const double dt = c.dt(20);
+  flow_state<double> a = c.st;
+  hfdem::rng g(3);
+  for (int n = 0; n < 30; ++n) {
+    perturb(a, g, 0.02);
+    if (n == 15) a.fixed[c.net.num_domains() / 4] = 1;   // a new Dirichlet row on the old factor
+    flow_state<double> b = a;
+    const std::vector<double> p0 = a.pressure;
+    lu.step(c.net, a, dt);
+    cg.step(c.net, b, dt);
+    double change = 0, diff = 0;
+    for (std::size_t d = 0; d < p0.size(); ++d) {
+      change = std::max(change, std::abs(a.pressure[d] - p0[d]));
+      diff = std::max(diff, std::abs(b.pressure[d] - a.pressure[d]));
+    }
+    REQUIRE(change > 0);
+    // M^-1 A has its spectrum in [1 - 2a, 1 + 2a] x the drift since the factorisation, so
+    // the error bound is the tolerance's (file comment), far inside 1e-6
+    CHECK(diff <= 1e-6 * change);
+    CHECK_FALSE(cg.stats().last_fallback);
+    CHECK(std::abs(b.ledger.imbalance()) <= 1e-9 * b.ledger.scale());
+    a = b;   // both continue from the pcg_ldlt state
+  }
+  CHECK(cg.stats().fallbacks == 0);
+  // the first step factorises; the drift of 2 % per step needs a new factor every few steps only
+  CHECK(cg.stats().factorisations >= 1);
+  CHECK(cg.stats().factorisations <= 10);
+  CHECK(cg.stats().cg_iterations > 0);
+  CHECK(lu.stats().factorisations == 30);
+}
+
+TEST_CASE("implicit pcg_ldlt: a step over refactor_iterations makes the next step factorise") {
+  pcg_case c;
+  implicit_solver<double> cg({.method = implicit_method::pcg_ldlt, .tolerance = 1e-10, .refactor_iterations = 2});
+  const double dt = c.dt(20);
+  hfdem::rng g(4);
+  cg.step(c.net, c.st, dt);   // no factor yet: factorise
+  CHECK(cg.stats().factorisations == 1);
+  CHECK(cg.stats().last_iterations == 0);
+  perturb(c.st, g, 0.9);   // conductances x 0.1 .. 1.9: many iterations on the old factor
+  cg.step(c.net, c.st, dt);
+  CHECK(cg.stats().factorisations == 1);
+  CHECK(cg.stats().last_iterations > 2);
+  CHECK(cg.iterations_on_factor() == cg.stats().last_iterations);
+  cg.step(c.net, c.st, dt);   // over refactor_iterations: this step factorises
+  CHECK(cg.stats().factorisations == 2);
+  CHECK(cg.stats().last_iterations == 0);
+  CHECK(cg.iterations_on_factor() == 0);
+}
+
+TEST_CASE("implicit pcg_ldlt: a solver given another's factor_values() continues bit for bit") {
+  pcg_case c;
+  const double dt = c.dt(20);
+  hfdem::rng g(5);
+  implicit_solver<double> first;
+  for (int n = 0; n < 3; ++n) {
+    perturb(c.st, g, 0.02);
+    first.step(c.net, c.st, dt);
+  }
+  REQUIRE_FALSE(first.factor_values().empty());
+  implicit_solver<double> second;   // the restart (flow/coupling_checkpoint.hpp)
+  second.restore_factor(std::vector<double>(first.factor_values().begin(), first.factor_values().end()),
+                        first.iterations_on_factor());
+  flow_state<double> a = c.st, b = c.st;
+  const auto iterations_before = first.stats().cg_iterations, factorisations_before = first.stats().factorisations;
+  for (int n = 0; n < 3; ++n) {
+    perturb(a, g, 0.02);
+    b.conductance = a.conductance;
+    first.step(c.net, a, dt);
+    second.step(c.net, b, dt);
+    CHECK(same_bits(a.pressure, b.pressure));
+  }
+  CHECK(second.stats().cg_iterations == first.stats().cg_iterations - iterations_before);
+  CHECK(second.stats().factorisations == first.stats().factorisations - factorisations_before);
+  // a factor of another pattern is refused by name at the next step
+  implicit_solver<double> wrong;
+  wrong.restore_factor(std::vector<double>(3, 1.0), 0);
+  CHECK_THROWS_AS(wrong.step(c.net, b, dt), hfdem::invalid_parameter);
 }

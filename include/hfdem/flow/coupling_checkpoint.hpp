@@ -12,7 +12,10 @@
 ///    the minimum volume to check the rebuilt network;
 ///  * the flow_state ("flow.state.*", the ledger "flow.state.ledger.<term>"), the fluid clock,
 ///    K_eff, the fluid forces written last, the aperture inputs, the edge -> contact map, the
-///    counters ("flow.counter.<name>") and the re-identification and |dV|/V-limit state.
+///    counters ("flow.counter.<name>") and the re-identification and |dV|/V-limit state;
+///  * for a solver that preconditions with an earlier step's factor (implicit_solver's
+///    pcg_ldlt), the matrix values of that factor ("flow.solver.factor_values") and the CG
+///    iterations of the last step on it, so the restart factorises the same matrix.
 /// A restart is bit-identical. A file of another version, or written by another law, solver or
 /// scalar, is refused with a checkpoint_error naming the file and the reason.
 #pragma once
@@ -154,6 +157,13 @@ struct coupling_checkpoint {
     w.put_scalar("flow.counter.prepared_at", f.prepared_at_);
     w.put_scalar("flow.counter.geometry_valid", std::uint8_t(f.geometry_valid_ ? 1 : 0));
     w.put_scalar("flow.time", f.flow_time_);
+    // the factor implicit_solver's pcg_ldlt preconditions with: its solution depends on it
+    if constexpr (requires { f.solver_.factor_values(); }) {
+      if (!f.solver_.factor_values().empty()) {
+        w.put("flow.solver.factor_values", f.solver_.factor_values());
+        w.put_scalar("flow.solver.iterations_on_factor", std::int64_t(f.solver_.iterations_on_factor()));
+      }
+    }
   }
 
   static void load(Flow& f, const io::archive_reader& r) {
@@ -278,6 +288,11 @@ struct coupling_checkpoint {
     f.vlim_.pending = r.get_scalar<S>("flow.volume_limit.pending");
     if (f.p_.reidentify) f.mark_contacts();
     if constexpr (requires { f.solver_.reset(); }) f.solver_.reset();
+    if constexpr (requires { f.solver_.restore_factor(std::vector<S>{}, 0); }) {
+      if (r.has("flow.solver.factor_values"))
+        f.solver_.restore_factor(r.get<S>("flow.solver.factor_values"),
+                                 int(r.get_scalar<std::int64_t>("flow.solver.iterations_on_factor")));
+    }
     f.sim_.event_clock = &f.flow_time_;
   }
 

@@ -58,28 +58,35 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hfdem::flow {
 
 /// How implicit_solver solves its linear system (file comment).
 enum class implicit_method : std::uint8_t {
-  pcg,    ///< preconditioned conjugate gradients, LDL^T fallback (default)
-  direct  ///< sparse LDL^T factorisation every step
+  pcg_ldlt,  ///< conjugate gradients preconditioned by an earlier step's LDL^T factor (default)
+  pcg,       ///< conjugate gradients preconditioned by the diagonal, LDL^T fallback
+  direct     ///< sparse LDL^T factorisation every step
 };
 
 template <Scalar S = double>
 struct implicit_params {
-  implicit_method method = implicit_method::pcg;
+  implicit_method method = implicit_method::pcg_ldlt;
   /// pcg stop: residual reduction |b - A x| / |b - A x0| [-], in (0, 1e-3] (file comment; its
   /// effect on the R3 breakdowns: docs/performance.md "Implicit flow step").
   S tolerance = S(1e-10);
   /// CG iterations before the step is solved by the direct factorisation instead, >= 1 (100:
   /// about the cost of one factorisation on bench_coupled's 30 000 domains).
   int max_iterations = 100;
+  /// pcg_ldlt: a step that took more CG iterations than this refactorises at the next step, >= 1
+  /// (one preconditioned iteration costs about 1/10 of a factorisation on bench_coupled's
+  /// 30 000 domains; docs/flow.md "Implicit solve").
+  int refactor_iterations = 4;
   void validate() const {
     if (!(tolerance > 0 && tolerance <= S(1e-3))) throw_invalid("tolerance", double(tolerance), "(0, 1e-3]");
     require_at_least("max_iterations", double(max_iterations), 1.0);
+    require_at_least("refactor_iterations", double(refactor_iterations), 1.0);
   }
 };
 
@@ -88,6 +95,7 @@ struct implicit_stats {
   std::uint64_t steps = 0;            ///< step() calls
   std::uint64_t cg_iterations = 0;    ///< CG iterations in all
   std::uint64_t fallbacks = 0;        ///< pcg steps that did not converge and were solved directly
+  std::uint64_t factorisations = 0;   ///< LDL^T factorisations (direct: one per step)
   int last_iterations = 0;            ///< CG iterations of the last step (0: direct, or x0 already exact)
   bool last_fallback = false;         ///< the last step fell back to the direct solve
 };
@@ -114,6 +122,21 @@ class implicit_solver {
 
   /// Forget the analysed pattern (call when the network object is replaced in place).
   void reset() { net_ = nullptr; }
+
+  /// pcg_ldlt state for a bit-identical restart (flow/coupling_checkpoint.hpp): the matrix
+  /// values the factor in use was computed from (empty: none) and the CG iterations of the
+  /// last step on it.
+  std::span<const S> factor_values() const {
+    return factor_valid_ ? std::span<const S>(factor_values_) : std::span<const S>();
+  }
+  int iterations_on_factor() const { return since_factor_; }
+  /// Restores factor_values() / iterations_on_factor(): the values are factorised at the next
+  /// step (on the pattern of its network; a length that does not fit it throws there).
+  void restore_factor(std::vector<S> values, int iterations) {
+    net_ = nullptr;
+    pending_factor_ = std::move(values);
+    pending_since_ = iterations;
+  }
 
   /// \brief Extra storage C_d [m^3/Pa] per domain (file comment), each >= 0 and finite; an
   /// empty span removes it. Its length must equal the network's domain count at step().
@@ -210,13 +233,22 @@ class implicit_solver {
   std::span<const S> floor_added() const { return floor_; }
 
  private:
-  void solve_direct() {
+  // A_ factorised (ldlt_); pcg_ldlt keeps the factorised values for a checkpoint (save_state).
+  void factorise() {
     if (!ldlt_analyzed_) {
       ldlt_.analyzePattern(A_);
       ldlt_analyzed_ = true;
     }
     ldlt_.factorize(A_);
     if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow matrix factorisation failed");
+    ++stats_.factorisations;
+    factor_valid_ = true;
+    since_factor_ = 0;
+    if (p_.method == implicit_method::pcg_ldlt) factor_values_.assign(A_.valuePtr(), A_.valuePtr() + A_.nonZeros());
+  }
+
+  void solve_direct() {
+    factorise();
     x_ = ldlt_.solve(rhs_);
     if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow solve failed");
   }
@@ -227,6 +259,7 @@ class implicit_solver {
     stats_.last_iterations = 0;
     stats_.last_fallback = false;
     if (p_.method == implicit_method::direct || nd_ == 0) return solve_direct();
+    if (p_.method == implicit_method::pcg_ldlt) return solve_pcg_ldlt(st);
     // warm start x0 = the last pressures (exact on the Dirichlet rows, whose r0 is 0)
     for (std::size_t d = 0; d < nd_; ++d) x_[Eigen::Index(d)] = st.pressure[d];
     r0_.noalias() = rhs_ - A_.template selfadjointView<Eigen::Lower>() * x_;
@@ -245,6 +278,54 @@ class implicit_solver {
       x_ += dx_;
       return;
     }
+    ++stats_.fallbacks;   // not converged within max_iterations: the direct solve
+    stats_.last_fallback = true;
+    solve_direct();
+  }
+
+  // pcg_ldlt (file comment): CG on A dx = b - A x0 preconditioned by the factor of the matrix
+  // last factorised, M = L D L^T. The Dirichlet rows of this step are rows of the identity
+  // without coupling, so their residual stays 0 when the preconditioned residual is masked
+  // there (the preconditioner is then M^-1 restricted to the free rows, still SPD).
+  void solve_pcg_ldlt(const flow_state<S>& st) {
+    if (!factor_valid_ || since_factor_ > p_.refactor_iterations) return solve_direct();
+    for (std::size_t d = 0; d < nd_; ++d) x_[Eigen::Index(d)] = st.pressure[d];
+    fixed_rows_.clear();
+    for (std::size_t d = 0; d < nd_; ++d)
+      if (st.fixed[d]) fixed_rows_.push_back(Eigen::Index(d));
+    const auto A = A_.template selfadjointView<Eigen::Lower>();
+    r0_.noalias() = rhs_ - A * x_;
+    const S r2 = r0_.squaredNorm();
+    if (!(r2 > S(0))) return;   // x0 solves it (nothing changed)
+    const S stop = p_.tolerance * p_.tolerance * r2;
+    auto precondition = [&] {
+      z_ = ldlt_.solve(r0_);
+      for (const Eigen::Index d : fixed_rows_) z_[d] = S(0);
+    };
+    precondition();
+    dx_ = z_;   // the search direction
+    S rz = r0_.dot(z_);
+    int it = 0;
+    bool converged = false;
+    while (it < p_.max_iterations) {
+      q_cg_.noalias() = A * dx_;
+      const S alpha = rz / dx_.dot(q_cg_);
+      x_ += alpha * dx_;
+      r0_ -= alpha * q_cg_;
+      ++it;
+      if (r0_.squaredNorm() <= stop) {
+        converged = true;
+        break;
+      }
+      precondition();
+      const S rz_new = r0_.dot(z_);
+      dx_ = z_ + (rz_new / rz) * dx_;
+      rz = rz_new;
+    }
+    stats_.last_iterations = it;
+    stats_.cg_iterations += std::uint64_t(it);
+    since_factor_ = it;
+    if (converged) return;
     ++stats_.fallbacks;   // not converged within max_iterations: the direct solve
     stats_.last_fallback = true;
     solve_direct();
@@ -275,6 +356,17 @@ class implicit_solver {
     for (std::size_t k = 0; k < np_; ++k)
       if (!pipes[k].to_reservoir) off_[k] = find(std::max(pipes[k].a, pipes[k].b), std::min(pipes[k].a, pipes[k].b));
     ldlt_analyzed_ = cg_analyzed_ = false;   // analysed when first needed
+    factor_valid_ = false;
+    if (!pending_factor_.empty()) {   // restored by load_state(): factorise the saved matrix
+      if (pending_factor_.size() != std::size_t(A_.nonZeros()))
+        throw invalid_parameter("hfdem: parameter 'implicit_solver state' has " + std::to_string(pending_factor_.size()) +
+                                " matrix entries, the network's pattern " + std::to_string(A_.nonZeros()));
+      std::copy(pending_factor_.begin(), pending_factor_.end(), A_.valuePtr());
+      factorise();
+      --stats_.factorisations;   // a restored factor, not one of this run's
+      since_factor_ = pending_since_;
+      pending_factor_.clear();
+    }
     rhs_.resize(Eigen::Index(nd_));
     x_.resize(Eigen::Index(nd_));
     net_ = &net;
@@ -290,8 +382,14 @@ class implicit_solver {
   Eigen::SimplicialLDLT<matrix, Eigen::Lower> ldlt_;
   Eigen::ConjugateGradient<matrix, Eigen::Lower, preconditioner> cg_;
   bool ldlt_analyzed_ = false, cg_analyzed_ = false;
+  bool factor_valid_ = false;             ///< ldlt_ holds a factor of this pattern
+  int since_factor_ = 0;                  ///< pcg_ldlt: CG iterations of the last step on ldlt_
+  std::vector<S> factor_values_;          ///< pcg_ldlt: the matrix values ldlt_ factorised
+  std::vector<S> pending_factor_;         ///< load_state(): values to factorise at the next analyze
+  int pending_since_ = 0;
+  std::vector<Eigen::Index> fixed_rows_;
   std::vector<std::size_t> diag_, off_;
-  Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_, r0_, dx_;
+  Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_, r0_, dx_, z_, q_cg_;
   std::vector<S> q_, qv_, floor_;
   std::vector<S> extra_;   ///< extra compliance per domain [m^3/Pa] (empty: none)
 };
