@@ -11,7 +11,21 @@
 /// whatever is fixed) is built and analysed once per network.
 ///
 /// Linear solve (implicit_params::method, docs/flow.md "Implicit solve"):
-///  * pcg (default): conjugate gradients (Eigen::ConjugateGradient) preconditioned by the
+///  * pcg_ldlt (default): conjugate gradients preconditioned by the LDL^T factor M of the matrix
+///    of an earlier step, warm-started from the last pressures and stopped as pcg below. While
+///    the matrix changes little (quasi-static loading: storage and conductances drift by a few
+///    per cent per flow step), M^-1 A is close to the identity and CG needs 1-5 iterations, each
+///    a product with A and two triangular solves with M's factor. A step that took more than
+///    refactor_iterations makes the next step factorise its own matrix and solve directly (the
+///    new M); a step that does not converge within max_iterations falls back to that at once
+///    (counted, as pcg's). The answer depends on which matrix M was factorised from, so a
+///    checkpoint stores M's values and the last iteration count (factor_values(),
+///    restore_factor(); flow/coupling_checkpoint.hpp) and a restart factorises the same matrix.
+///    Where many pipes change by orders of magnitude between flow steps (contacts switching
+///    between the two branches of the residual-closure law, e.g. bench_coupled's dynamic
+///    specimen) CG needs many iterations on the old factor and the method falls back to about
+///    the direct solve's cost plus the wasted iterations (docs/performance.md).
+///  * pcg: conjugate gradients (Eigen::ConjugateGradient) preconditioned by the
 ///    diagonal of this step's matrix (Jacobi), warm-started from the last pressures x0: CG solves
 ///    A dx = r0 = b - A x0 and stops at |b - A x| <= tolerance |r0| (Euclidean norms [m^3/s]),
 ///    i.e. relative to the step's own change, not to |b|, which the storage term's V P / (K dt)
@@ -29,8 +43,8 @@
 ///    ledger's only error: |imbalance| <= dt sum_d |r_d| (mass_ledger).
 ///  * direct: Eigen::SimplicialLDLT factorisation every step (analyzePattern once per
 ///    network), exact to round-off.
-/// Both depend on the current state only (pressures, volumes, conductances), so a restart
-/// from a checkpoint continues bit-identically.
+/// pcg and direct depend on the current state only (pressures, volumes, conductances), so a
+/// restart from a checkpoint continues bit-identically; pcg_ldlt does with the stored factor.
 ///
 /// Pressure floor (fluid_params::pressure_floor): applied after the solve by clipping P < 0 to
 /// 0. This is not a complementarity solution: it breaks exact mass balance, and the volume it
