@@ -155,30 +155,34 @@ TEST_CASE("implicit pcg_ldlt: conductances changing 2 % per step reuse the facto
     a = b;   // both continue from the pcg_ldlt state
   }
   CHECK(cg.stats().fallbacks == 0);
-  // the first step factorises; the drift of 2 % per step needs a new factor every few steps only
+  // the first step factorises; with the drift of 2 % per step (a random walk) the factor is
+  // reused for about three steps (11 factorisations in 30 steps measured): at most every second
   CHECK(cg.stats().factorisations >= 1);
-  CHECK(cg.stats().factorisations <= 10);
+  CHECK(cg.stats().factorisations <= 15);
   CHECK(cg.stats().cg_iterations > 0);
   CHECK(lu.stats().factorisations == 30);
 }
 
-TEST_CASE("implicit pcg_ldlt: a step over refactor_iterations makes the next step factorise") {
+TEST_CASE("implicit pcg_ldlt: a step not converged within refactor_iterations factorises and equals the direct solve") {
   pcg_case c;
   implicit_solver<double> cg({.method = implicit_method::pcg_ldlt, .tolerance = 1e-10, .refactor_iterations = 2});
+  implicit_solver<double> lu({.method = implicit_method::direct});
   const double dt = c.dt(20);
   hfdem::rng g(4);
   cg.step(c.net, c.st, dt);   // no factor yet: factorise
   CHECK(cg.stats().factorisations == 1);
   CHECK(cg.stats().last_iterations == 0);
-  perturb(c.st, g, 0.9);   // conductances x 0.1 .. 1.9: many iterations on the old factor
+  perturb(c.st, g, 0.9);   // conductances x 0.1 .. 1.9: more than two iterations on the old factor
+  flow_state<double> a = c.st;
   cg.step(c.net, c.st, dt);
-  CHECK(cg.stats().factorisations == 1);
-  CHECK(cg.stats().last_iterations > 2);
-  CHECK(cg.iterations_on_factor() == cg.stats().last_iterations);
-  cg.step(c.net, c.st, dt);   // over refactor_iterations: this step factorises
+  lu.step(c.net, a, dt);
   CHECK(cg.stats().factorisations == 2);
-  CHECK(cg.stats().last_iterations == 0);
-  CHECK(cg.iterations_on_factor() == 0);
+  CHECK(cg.stats().last_iterations == 2);
+  CHECK_FALSE(cg.stats().last_fallback);
+  CHECK(same_bits(a.pressure, c.st.pressure));   // the direct solve's pressures, bit for bit
+  cg.step(c.net, c.st, dt);   // the same matrix: the new factor is exact, one iteration at most
+  CHECK(cg.stats().factorisations == 2);
+  CHECK(cg.stats().last_iterations <= 1);
 }
 
 TEST_CASE("implicit pcg_ldlt: a solver given another's factor_values() continues bit for bit") {
@@ -192,8 +196,7 @@ TEST_CASE("implicit pcg_ldlt: a solver given another's factor_values() continues
   }
   REQUIRE_FALSE(first.factor_values().empty());
   implicit_solver<double> second;   // the restart (flow/coupling_checkpoint.hpp)
-  second.restore_factor(std::vector<double>(first.factor_values().begin(), first.factor_values().end()),
-                        first.iterations_on_factor());
+  second.restore_factor(std::vector<double>(first.factor_values().begin(), first.factor_values().end()));
   flow_state<double> a = c.st, b = c.st;
   const auto iterations_before = first.stats().cg_iterations, factorisations_before = first.stats().factorisations;
   for (int n = 0; n < 3; ++n) {
@@ -207,6 +210,6 @@ TEST_CASE("implicit pcg_ldlt: a solver given another's factor_values() continues
   CHECK(second.stats().factorisations == first.stats().factorisations - factorisations_before);
   // a factor of another pattern is refused by name at the next step
   implicit_solver<double> wrong;
-  wrong.restore_factor(std::vector<double>(3, 1.0), 0);
+  wrong.restore_factor(std::vector<double>(3, 1.0));
   CHECK_THROWS_AS(wrong.step(c.net, b, dt), hfdem::invalid_parameter);
 }

@@ -14,8 +14,8 @@
 ///    K_eff, the fluid forces written last, the aperture inputs, the edge -> contact map, the
 ///    counters ("flow.counter.<name>") and the re-identification and |dV|/V-limit state;
 ///  * for a solver that preconditions with an earlier step's factor (implicit_solver's
-///    pcg_ldlt), the matrix values of that factor ("flow.solver.factor_values") and the CG
-///    iterations of the last step on it, so the restart factorises the same matrix.
+///    pcg_ldlt), the matrix values of that factor ("flow.solver.factor_values"), so the
+///    restart factorises the same matrix.
 /// A restart is bit-identical. A file of another version, or written by another law, solver or
 /// scalar, is refused with a checkpoint_error naming the file and the reason.
 #pragma once
@@ -161,7 +161,6 @@ struct coupling_checkpoint {
     if constexpr (requires { f.solver_.factor_values(); }) {
       if (!f.solver_.factor_values().empty()) {
         w.put("flow.solver.factor_values", f.solver_.factor_values());
-        w.put_scalar("flow.solver.iterations_on_factor", std::int64_t(f.solver_.iterations_on_factor()));
       }
     }
   }
@@ -258,6 +257,7 @@ struct coupling_checkpoint {
     f.per_edge_ = r.get<aperture_input<S>>("flow.aperture_inputs");
     const auto map = r.get<std::uint64_t>("flow.edge_contact");
     f.edge_contact_.assign(map.begin(), map.end());
+    f.fill_order_valid_ = false;
     if (fluid_force.size() != f.net_.num_discs() || f.per_edge_.size() != f.net_.num_edges() ||
         f.edge_contact_.size() != f.net_.num_edges())
       refuse(r, "coupling sections have inconsistent lengths");
@@ -288,10 +288,8 @@ struct coupling_checkpoint {
     f.vlim_.pending = r.get_scalar<S>("flow.volume_limit.pending");
     if (f.p_.reidentify) f.mark_contacts();
     if constexpr (requires { f.solver_.reset(); }) f.solver_.reset();
-    if constexpr (requires { f.solver_.restore_factor(std::vector<S>{}, 0); }) {
-      if (r.has("flow.solver.factor_values"))
-        f.solver_.restore_factor(r.get<S>("flow.solver.factor_values"),
-                                 int(r.get_scalar<std::int64_t>("flow.solver.iterations_on_factor")));
+    if constexpr (requires { f.solver_.restore_factor(std::vector<S>{}); }) {
+      if (r.has("flow.solver.factor_values")) f.solver_.restore_factor(r.get<S>("flow.solver.factor_values"));
     }
     f.sim_.event_clock = &f.flow_time_;
   }

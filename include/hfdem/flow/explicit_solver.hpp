@@ -89,6 +89,9 @@ class explicit_solver {
     for (std::size_t s = 0; s < n; ++s) {
       // all pipe flows from the old pressures (Jacobi)
       detail::account_pipe_flows<S>(net, st, st.pressure, h, q_, qv_);
+      // the ledger sums in locals (the same additions in the same order: the same bits), so
+      // the compiler need not store them at every domain past the pressure writes
+      S injected = L.injected, volume_change = L.volume_change, floor_added = L.floor_added, compressed = L.compressed;
       for (std::size_t d = 0; d < nd; ++d) {
         if (st.fixed[d]) continue;
         const auto pk = net.domain_pipes(d);
@@ -99,16 +102,20 @@ class explicit_solver {
         const S x = h * (inflow + st.source[d]) - dv;          // MODEL.md §8.4 eq. (4-5)
         const S p_old = st.pressure[d];
         S p_new = p_old + kf * x / V[d];
-        L.injected += st.source[d] * h;
-        L.volume_change += dv;
+        injected += st.source[d] * h;
+        volume_change += dv;
         if (st.fluid.pressure_floor && p_new < S(0)) {         // MODEL.md §8.4 floor P >= 0
-          L.floor_added += -p_new * V[d] / kf;
+          floor_added += -p_new * V[d] / kf;
           floor_[d] += -p_new * V[d] / kf;
           p_new = S(0);
         }
-        L.compressed += V[d] * (p_new - p_old) / kf;
+        compressed += V[d] * (p_new - p_old) / kf;
         st.pressure[d] = p_new;
       }
+      L.injected = injected;
+      L.volume_change = volume_change;
+      L.floor_added = floor_added;
+      L.compressed = compressed;
     }
     for (std::size_t d = 0; d < nd; ++d) st.last_volume[d] = V[d];
     detail::finish_rates<S>(net, st, qv_, dt);

@@ -14,17 +14,16 @@
 ///  * pcg_ldlt (default): conjugate gradients preconditioned by the LDL^T factor M of the matrix
 ///    of an earlier step, warm-started from the last pressures and stopped as pcg below. While
 ///    the matrix changes little (quasi-static loading: storage and conductances drift by a few
-///    per cent per flow step), M^-1 A is close to the identity and CG needs 1-5 iterations, each
-///    a product with A and two triangular solves with M's factor. A step that took more than
-///    refactor_iterations makes the next step factorise its own matrix and solve directly (the
-///    new M); a step that does not converge within max_iterations falls back to that at once
-///    (counted, as pcg's). The answer depends on which matrix M was factorised from, so a
-///    checkpoint stores M's values and the last iteration count (factor_values(),
-///    restore_factor(); flow/coupling_checkpoint.hpp) and a restart factorises the same matrix.
-///    Where many pipes change by orders of magnitude between flow steps (contacts switching
-///    between the two branches of the residual-closure law, e.g. bench_coupled's dynamic
-///    specimen) CG needs many iterations on the old factor and the method falls back to about
-///    the direct solve's cost plus the wasted iterations (docs/performance.md).
+///    per cent per flow step), M^-1 A is close to the identity and CG needs 1-4 iterations, each
+///    a product with A and two triangular solves with M's factor. A step that has not converged
+///    after refactor_iterations factorises its own matrix and solves directly (the new M;
+///    counted in implicit_stats::factorisations). The answer depends on which matrix M was
+///    factorised from, so a checkpoint stores M's values (factor_values(), restore_factor();
+///    flow/coupling_checkpoint.hpp) and a restart factorises the same matrix. Where many pipes
+///    change by orders of magnitude between flow steps (contacts switching between the two
+///    branches of the residual-closure law, e.g. bench_coupled's dynamic specimen) every step
+///    refactorises and costs the direct solve plus refactor_iterations wasted iterations
+///    (docs/performance.md).
 ///  * pcg: conjugate gradients (Eigen::ConjugateGradient) preconditioned by the
 ///    diagonal of this step's matrix (Jacobi), warm-started from the last pressures x0: CG solves
 ///    A dx = r0 = b - A x0 and stops at |b - A x| <= tolerance |r0| (Euclidean norms [m^3/s]),
@@ -93,9 +92,9 @@ struct implicit_params {
   /// CG iterations before the step is solved by the direct factorisation instead, >= 1 (100:
   /// about the cost of one factorisation on bench_coupled's 30 000 domains).
   int max_iterations = 100;
-  /// pcg_ldlt: a step that took more CG iterations than this refactorises at the next step, >= 1
-  /// (one preconditioned iteration costs about 1/10 of a factorisation on bench_coupled's
-  /// 30 000 domains; docs/flow.md "Implicit solve").
+  /// pcg_ldlt: CG iterations on the old factor before the step factorises its own matrix and
+  /// solves directly instead, >= 1 (one iteration on the old factor costs about 1/10 of a
+  /// factorisation on bench_coupled's 30 000 domains; docs/flow.md "Implicit solve").
   int refactor_iterations = 4;
   void validate() const {
     if (!(tolerance > 0 && tolerance <= S(1e-3))) throw_invalid("tolerance", double(tolerance), "(0, 1e-3]");
@@ -138,18 +137,15 @@ class implicit_solver {
   void reset() { net_ = nullptr; }
 
   /// pcg_ldlt state for a bit-identical restart (flow/coupling_checkpoint.hpp): the matrix
-  /// values the factor in use was computed from (empty: none) and the CG iterations of the
-  /// last step on it.
+  /// values the factor in use was computed from (empty: none).
   std::span<const S> factor_values() const {
     return factor_valid_ ? std::span<const S>(factor_values_) : std::span<const S>();
   }
-  int iterations_on_factor() const { return since_factor_; }
-  /// Restores factor_values() / iterations_on_factor(): the values are factorised at the next
-  /// step (on the pattern of its network; a length that does not fit it throws there).
-  void restore_factor(std::vector<S> values, int iterations) {
+  /// Restores factor_values(): the values are factorised at the next step (on the pattern of
+  /// its network; a length that does not fit it throws there).
+  void restore_factor(std::vector<S> values) {
     net_ = nullptr;
     pending_factor_ = std::move(values);
-    pending_since_ = iterations;
   }
 
   /// \brief Extra storage C_d [m^3/Pa] per domain (file comment), each >= 0 and finite; an
@@ -257,7 +253,6 @@ class implicit_solver {
     if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow matrix factorisation failed");
     ++stats_.factorisations;
     factor_valid_ = true;
-    since_factor_ = 0;
     if (p_.method == implicit_method::pcg_ldlt) factor_values_.assign(A_.valuePtr(), A_.valuePtr() + A_.nonZeros());
   }
 
@@ -302,7 +297,7 @@ class implicit_solver {
   // without coupling, so their residual stays 0 when the preconditioned residual is masked
   // there (the preconditioner is then M^-1 restricted to the free rows, still SPD).
   void solve_pcg_ldlt(const flow_state<S>& st) {
-    if (!factor_valid_ || since_factor_ > p_.refactor_iterations) return solve_direct();
+    if (!factor_valid_) return solve_direct();
     for (std::size_t d = 0; d < nd_; ++d) x_[Eigen::Index(d)] = st.pressure[d];
     fixed_rows_.clear();
     for (std::size_t d = 0; d < nd_; ++d)
@@ -321,7 +316,7 @@ class implicit_solver {
     S rz = r0_.dot(z_);
     int it = 0;
     bool converged = false;
-    while (it < p_.max_iterations) {
+    while (it < p_.refactor_iterations) {
       q_cg_.noalias() = A * dx_;
       const S alpha = rz / dx_.dot(q_cg_);
       x_ += alpha * dx_;
@@ -338,11 +333,8 @@ class implicit_solver {
     }
     stats_.last_iterations = it;
     stats_.cg_iterations += std::uint64_t(it);
-    since_factor_ = it;
     if (converged) return;
-    ++stats_.fallbacks;   // not converged within max_iterations: the direct solve
-    stats_.last_fallback = true;
-    solve_direct();
+    solve_direct();   // the old factor no longer fits: this step's own (the new M)
   }
 
   // Pattern: every diagonal, and (max(a,b), min(a,b)) for every internal pipe.
@@ -378,7 +370,6 @@ class implicit_solver {
       std::copy(pending_factor_.begin(), pending_factor_.end(), A_.valuePtr());
       factorise();
       --stats_.factorisations;   // a restored factor, not one of this run's
-      since_factor_ = pending_since_;
       pending_factor_.clear();
     }
     rhs_.resize(Eigen::Index(nd_));
@@ -397,10 +388,8 @@ class implicit_solver {
   Eigen::ConjugateGradient<matrix, Eigen::Lower, preconditioner> cg_;
   bool ldlt_analyzed_ = false, cg_analyzed_ = false;
   bool factor_valid_ = false;             ///< ldlt_ holds a factor of this pattern
-  int since_factor_ = 0;                  ///< pcg_ldlt: CG iterations of the last step on ldlt_
   std::vector<S> factor_values_;          ///< pcg_ldlt: the matrix values ldlt_ factorised
   std::vector<S> pending_factor_;         ///< load_state(): values to factorise at the next analyze
-  int pending_since_ = 0;
   std::vector<Eigen::Index> fixed_rows_;
   std::vector<std::size_t> diag_, off_;
   Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_, r0_, dx_, z_, q_cg_;
