@@ -400,7 +400,6 @@ class coupled_flow {
       }
     }
     seen_rebuild_ = sim_.rebuild_count;
-    fill_order_valid_ = false;
     if (p_.reidentify) mark_contacts();
   }
 
@@ -496,23 +495,8 @@ class coupled_flow {
 
   // One aperture_input per pipe edge (MODEL.md §8.3): total normal force (compression +),
   // surface gap (joints: the opening along the joint normal), bond flag, pipe class.
-  // The pipes are visited in the order of their contact index (fill_order_): the contact
-  // arrays (normal force, bond state: ~100 bytes per contact) are then read front to back
-  // instead of at random, which was most of this pass's time (docs/performance.md).
   void fill_aperture_inputs(std::span<const vec2> x, std::span<const S> r) {
-    const auto pipes = net_.pipes();
-    if (!fill_order_valid_ || fill_order_.size() != pipes.size()) {
-      fill_order_.resize(pipes.size());
-      for (std::size_t k = 0; k < pipes.size(); ++k) fill_order_[k] = std::uint32_t(k);
-      std::stable_sort(fill_order_.begin(), fill_order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const auto ka = std::pair(source_[pipes[a].edge], edge_contact_[pipes[a].edge]);
-        const auto kb = std::pair(source_[pipes[b].edge], edge_contact_[pipes[b].edge]);
-        return ka < kb;
-      });
-      fill_order_valid_ = true;
-    }
-    for (const std::uint32_t k : fill_order_) {
-      const network_pipe& q = pipes[k];
+    for (const network_pipe& q : net_.pipes()) {
       const std::size_t e = q.edge;
       aperture_input<S>& in = per_edge_[e];
       const std::size_t c = edge_contact_[e];
@@ -624,8 +608,6 @@ class coupled_flow {
   flow_state<S> state_{};
   std::vector<std::size_t> edge_contact_;
   std::vector<aperture_input<S>> per_edge_;
-  std::vector<std::uint32_t> fill_order_;   ///< pipes by contact index (fill_aperture_inputs)
-  bool fill_order_valid_ = false;
   pressure_force_writer<S> forces_;  ///< the fluid part of applied_force (MODEL.md §8.6)
   std::uint64_t seen_rebuild_ = 0;
   std::uint64_t flow_steps_ = 0;

@@ -257,7 +257,6 @@ struct coupling_checkpoint {
     f.per_edge_ = r.get<aperture_input<S>>("flow.aperture_inputs");
     const auto map = r.get<std::uint64_t>("flow.edge_contact");
     f.edge_contact_.assign(map.begin(), map.end());
-    f.fill_order_valid_ = false;
     if (fluid_force.size() != f.net_.num_discs() || f.per_edge_.size() != f.net_.num_edges() ||
         f.edge_contact_.size() != f.net_.num_edges())
       refuse(r, "coupling sections have inconsistent lengths");
