@@ -86,10 +86,10 @@ enum class implicit_method : std::uint8_t {
 template <Scalar S = double>
 struct implicit_params {
   implicit_method method = implicit_method::pcg_ldlt;
-  /// pcg stop: residual reduction |b - A x| / |b - A x0| [-], in (0, 1e-3] (file comment; its
-  /// effect on the R3 breakdowns: docs/performance.md "Implicit flow step").
+  /// pcg and pcg_ldlt stop: residual reduction |b - A x| / |b - A x0| [-], in (0, 1e-3] (file
+  /// comment; its effect on the R3 breakdowns: docs/performance.md "Flow step").
   S tolerance = S(1e-10);
-  /// CG iterations before the step is solved by the direct factorisation instead, >= 1 (100:
+  /// pcg: CG iterations before the step is solved by the direct factorisation instead, >= 1 (100:
   /// about the cost of one factorisation on bench_coupled's 30 000 domains).
   int max_iterations = 100;
   /// pcg_ldlt: CG iterations on the old factor before the step factorises its own matrix and
