@@ -8,7 +8,8 @@
 // initial pore pressure 0.1 MPa, residual-closure apertures (w0 = 1 um, F0 = 1 kN), K_f = 1e7 Pa
 // (the fluid spring K_f (2R)^2 / V_d stays well below the contact stiffness, so the staggered
 // cycles stay stable for as many iterations as the benchmark takes).
-// The implicit runs use implicit_solver's default (pcg_ldlt); the *_direct ones its LDL^T solve.
+// The implicit runs use implicit_solver's default (pcg); the *_ldlt ones pcg_ldlt, the *_direct
+// ones its LDL^T solve.
 // The BM_flow_step_* runs repeat a flow step on the same disc positions (invalidate_geometry:
 // the geometry is recomputed, but the matrix of every step is the same); the *_moved ones make
 // one untimed mechanical step before each flow step.
@@ -194,6 +195,26 @@ void BM_flow_step_implicit_moved(benchmark::State& state) { flow_step_after_mech
 BENCHMARK(BM_flow_step_implicit_moved)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_flow_step_implicit_direct_moved(benchmark::State& state) { flow_step_after_mech(state, implicit_sub_direct(), 1e-4); }
 BENCHMARK(BM_flow_step_implicit_direct_moved)->Unit(benchmark::kMillisecond)->UseRealTime();
+// pcg_ldlt (implicit_solver.hpp), on the same positions and after a mechanical step
+rig<implicit_flow>& implicit_sub_ldlt() {
+  static rig<implicit_flow> r(hfdem::flow::sub_cycled{.n_mech = 1}, false,
+                              hfdem::flow::implicit_params<double>{.method = hfdem::flow::implicit_method::pcg_ldlt});
+  return r;
+}
+void BM_flow_step_implicit_ldlt(benchmark::State& state) {
+  auto& r = implicit_sub_ldlt();
+  one_thread();
+  r.flow->solver().reset_stats();
+  for (auto _ : state) {
+    r.flow->invalidate_geometry();
+    r.flow->flow_step(1e-4);
+  }
+  counters(state, *r.sim, r.flow->network());
+  solve_counters(state, *r.flow);
+}
+BENCHMARK(BM_flow_step_implicit_ldlt)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_flow_step_implicit_ldlt_moved(benchmark::State& state) { flow_step_after_mech(state, implicit_sub_ldlt(), 1e-4); }
+BENCHMARK(BM_flow_step_implicit_ldlt_moved)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The implicit solve alone (pcg at its default tolerance, or direct) for flow steps of
 // dt = Arg x 1e-6 s: CG iterations grow as sqrt(dt / dt_explicit) (implicit_solver.hpp).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// implicit_solver's preconditioned conjugate gradients (implicit_method::pcg_ldlt, the default,
-// preconditioned by an earlier step's LDL^T factor; implicit_method::pcg, by the diagonal)
+// implicit_solver's preconditioned conjugate gradients (implicit_method::pcg, the default,
+// preconditioned by the diagonal; implicit_method::pcg_ldlt, by an earlier step's LDL^T factor)
 // against its direct LDL^T solve: the same pressures within the tolerance's bound, the ledger
 // balanced, a step that does not converge falls back to the direct solve and reports it, the
 // factor is reused while the matrix changes little and its restored copy continues bit for bit.
@@ -130,7 +130,7 @@ TEST_CASE("implicit pcg_ldlt: conductances changing 2 % per step reuse the facto
   pcg_case c;
   implicit_solver<double> cg({.method = implicit_method::pcg_ldlt, .tolerance = 1e-8});
   implicit_solver<double> lu({.method = implicit_method::direct});
-  REQUIRE(implicit_solver<double>().parameters().method == implicit_method::pcg_ldlt);   // the default
+  REQUIRE(implicit_solver<double>().parameters().method == implicit_method::pcg);   // the default
   const double dt = c.dt(20);
   flow_state<double> a = c.st;
   hfdem::rng g(3);
@@ -189,13 +189,14 @@ TEST_CASE("implicit pcg_ldlt: a solver given another's factor_values() continues
   pcg_case c;
   const double dt = c.dt(20);
   hfdem::rng g(5);
-  implicit_solver<double> first;
+  const implicit_params<double> ldlt{.method = implicit_method::pcg_ldlt};
+  implicit_solver<double> first(ldlt);
   for (int n = 0; n < 3; ++n) {
     perturb(c.st, g, 0.02);
     first.step(c.net, c.st, dt);
   }
   REQUIRE_FALSE(first.factor_values().empty());
-  implicit_solver<double> second;   // the restart (flow/coupling_checkpoint.hpp)
+  implicit_solver<double> second(ldlt);   // the restart (flow/coupling_checkpoint.hpp)
   second.restore_factor(std::vector<double>(first.factor_values().begin(), first.factor_values().end()));
   flow_state<double> a = c.st, b = c.st;
   const auto iterations_before = first.stats().cg_iterations, factorisations_before = first.stats().factorisations;
@@ -209,7 +210,7 @@ TEST_CASE("implicit pcg_ldlt: a solver given another's factor_values() continues
   CHECK(second.stats().cg_iterations == first.stats().cg_iterations - iterations_before);
   CHECK(second.stats().factorisations == first.stats().factorisations - factorisations_before);
   // a factor of another pattern is refused by name at the next step
-  implicit_solver<double> wrong;
+  implicit_solver<double> wrong(ldlt);
   wrong.restore_factor(std::vector<double>(3, 1.0));
   CHECK_THROWS_AS(wrong.step(c.net, b, dt), hfdem::invalid_parameter);
 }

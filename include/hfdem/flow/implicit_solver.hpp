@@ -11,7 +11,7 @@
 /// whatever is fixed) is built and analysed once per network.
 ///
 /// Linear solve (implicit_params::method, docs/flow.md "Implicit solve"):
-///  * pcg_ldlt (default): conjugate gradients preconditioned by the LDL^T factor M of the matrix
+///  * pcg_ldlt: conjugate gradients preconditioned by the LDL^T factor M of the matrix
 ///    of an earlier step, warm-started from the last pressures and stopped as pcg below. While
 ///    the matrix changes little (quasi-static loading: storage and conductances drift by a few
 ///    per cent per flow step), M^-1 A is close to the identity and CG needs 1-4 iterations, each
@@ -23,8 +23,9 @@
 ///    change by orders of magnitude between flow steps (contacts switching between the two
 ///    branches of the residual-closure law, e.g. bench_coupled's dynamic specimen) every step
 ///    refactorises and costs the direct solve plus refactor_iterations wasted iterations
-///    (docs/performance.md).
-///  * pcg: conjugate gradients (Eigen::ConjugateGradient) preconditioned by the
+///    (docs/performance.md). Not the default: on bench_coupled it measured 0.86 x pcg's speed
+///    after a mechanical step, and on the coarse R3 runs (set by the mechanics) no difference.
+///  * pcg (default): conjugate gradients (Eigen::ConjugateGradient) preconditioned by the
 ///    diagonal of this step's matrix (Jacobi), warm-started from the last pressures x0: CG solves
 ///    A dx = r0 = b - A x0 and stops at |b - A x| <= tolerance |r0| (Euclidean norms [m^3/s]),
 ///    i.e. relative to the step's own change, not to |b|, which the storage term's V P / (K dt)
@@ -78,14 +79,14 @@ namespace hfdem::flow {
 
 /// How implicit_solver solves its linear system (file comment).
 enum class implicit_method : std::uint8_t {
-  pcg_ldlt,  ///< conjugate gradients preconditioned by an earlier step's LDL^T factor (default)
-  pcg,       ///< conjugate gradients preconditioned by the diagonal, LDL^T fallback
+  pcg_ldlt,  ///< conjugate gradients preconditioned by an earlier step's LDL^T factor
+  pcg,       ///< conjugate gradients preconditioned by the diagonal, LDL^T fallback (default)
   direct     ///< sparse LDL^T factorisation every step
 };
 
 template <Scalar S = double>
 struct implicit_params {
-  implicit_method method = implicit_method::pcg_ldlt;
+  implicit_method method = implicit_method::pcg;
   /// pcg and pcg_ldlt stop: residual reduction |b - A x| / |b - A x0| [-], in (0, 1e-3] (file
   /// comment; its effect on the R3 breakdowns: docs/performance.md "Flow step").
   S tolerance = S(1e-10);
