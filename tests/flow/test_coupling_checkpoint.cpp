@@ -156,6 +156,35 @@ TEST_CASE("coupled run: a checkpoint in the middle and a restart reproduce the u
   }
 }
 
+TEST_CASE("coupled run with pcg_ldlt: the checkpoint keeps the factor in use, the restart reproduces the run bit for bit") {
+  // implicit_method::pcg_ldlt's pressures depend on which earlier matrix was factorised
+  // (implicit_solver.hpp): the restart must factorise the same one ("flow.solver.factor_values")
+  const temp_dir dir("hfdem_coupled_ckpt_ldlt");
+  const std::string path = dir.file("checkpoint.hfdem");
+  constexpr int half = 150;
+  const implicit_params<double> ldlt{.method = implicit_method::pcg_ldlt};
+  sim_t ref;
+  build(ref);
+  flow_t rf(ref, coupling(), law, sub_cycled{.n_mech = 10}, ldlt);
+  for (int c = 0; c < 2 * half; ++c) rf.advance(dt_flow);
+  // the factor is reused across steps (else the restart would not need it)
+  REQUIRE(rf.solver().stats().factorisations < rf.solver().stats().steps / 2);
+  {
+    sim_t first;
+    build(first);
+    flow_t ff(first, coupling(), law, sub_cycled{.n_mech = 10}, ldlt);
+    for (int c = 0; c < half; ++c) ff.advance(dt_flow);
+    REQUIRE_FALSE(ff.solver().factor_values().empty());
+    io::save_run_checkpoint(path, first, ff, [&](io::archive_writer& w) { w.put_scalar("run.cycle", std::uint64_t(half)); });
+  }
+  sim_t second;
+  build(second);
+  flow_t sf(second, coupling(), law, sub_cycled{.n_mech = 10}, ldlt);
+  io::load_run_checkpoint(path, second, sf, [&](const io::archive_reader&) {});
+  for (int c = half; c < 2 * half; ++c) sf.advance(dt_flow);
+  check_identical(second, sf, ref, rf);
+}
+
 TEST_CASE("coupled checkpoints: damaged, wrong-version or foreign files are refused; .prev is kept") {
   const temp_dir dir("hfdem_coupled_ckpt_bad");
   const std::string path = dir.file("checkpoint.hfdem");
