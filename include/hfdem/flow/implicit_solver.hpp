@@ -79,9 +79,9 @@ namespace hfdem::flow {
 
 /// How implicit_solver solves its linear system (file comment).
 enum class implicit_method : std::uint8_t {
-  pcg_ldlt,  ///< conjugate gradients preconditioned by an earlier step's LDL^T factor
   pcg,       ///< conjugate gradients preconditioned by the diagonal, LDL^T fallback (default)
-  direct     ///< sparse LDL^T factorisation every step
+  direct,    ///< sparse LDL^T factorisation every step
+  pcg_ldlt   ///< conjugate gradients preconditioned by an earlier step's LDL^T factor
 };
 
 template <Scalar S = double>
@@ -244,7 +244,7 @@ class implicit_solver {
   std::span<const S> floor_added() const { return floor_; }
 
  private:
-  // A_ factorised (ldlt_); pcg_ldlt keeps the factorised values for a checkpoint (save_state).
+  // A_ factorised (ldlt_); pcg_ldlt keeps the factorised values for a checkpoint (factor_values()).
   void factorise() {
     if (!ldlt_analyzed_) {
       ldlt_.analyzePattern(A_);
