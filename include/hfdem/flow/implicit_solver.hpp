@@ -11,6 +11,20 @@
 /// whatever is fixed) is built and analysed once per network.
 ///
 /// Linear solve (implicit_params::method, docs/flow.md "Implicit solve"):
+///  * pcg_ldlt: conjugate gradients preconditioned by the LDL^T factor M of the matrix
+///    of an earlier step, warm-started from the last pressures and stopped as pcg below. While
+///    the matrix changes little (quasi-static loading: storage and conductances drift by a few
+///    per cent per flow step), M^-1 A is close to the identity and CG needs 1-4 iterations, each
+///    a product with A and two triangular solves with M's factor. A step that has not converged
+///    after refactor_iterations factorises its own matrix and solves directly (the new M;
+///    counted in implicit_stats::factorisations). The answer depends on which matrix M was
+///    factorised from, so a checkpoint stores M's values (factor_values(), restore_factor();
+///    flow/coupling_checkpoint.hpp) and a restart factorises the same matrix. Where many pipes
+///    change by orders of magnitude between flow steps (contacts switching between the two
+///    branches of the residual-closure law, e.g. bench_coupled's dynamic specimen) every step
+///    refactorises and costs the direct solve plus refactor_iterations wasted iterations
+///    (docs/performance.md). Not the default: on bench_coupled it measured 0.86 x pcg's speed
+///    after a mechanical step, and on the coarse R3 runs (set by the mechanics) no difference.
 ///  * pcg (default): conjugate gradients (Eigen::ConjugateGradient) preconditioned by the
 ///    diagonal of this step's matrix (Jacobi), warm-started from the last pressures x0: CG solves
 ///    A dx = r0 = b - A x0 and stops at |b - A x| <= tolerance |r0| (Euclidean norms [m^3/s]),
@@ -29,8 +43,8 @@
 ///    ledger's only error: |imbalance| <= dt sum_d |r_d| (mass_ledger).
 ///  * direct: Eigen::SimplicialLDLT factorisation every step (analyzePattern once per
 ///    network), exact to round-off.
-/// Both depend on the current state only (pressures, volumes, conductances), so a restart
-/// from a checkpoint continues bit-identically.
+/// pcg and direct depend on the current state only (pressures, volumes, conductances), so a
+/// restart from a checkpoint continues bit-identically; pcg_ldlt does with the stored factor.
 ///
 /// Pressure floor (fluid_params::pressure_floor): applied after the solve by clipping P < 0 to
 /// 0. This is not a complementarity solution: it breaks exact mass balance, and the volume it
@@ -58,28 +72,35 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hfdem::flow {
 
 /// How implicit_solver solves its linear system (file comment).
 enum class implicit_method : std::uint8_t {
-  pcg,    ///< preconditioned conjugate gradients, LDL^T fallback (default)
-  direct  ///< sparse LDL^T factorisation every step
+  pcg,       ///< conjugate gradients preconditioned by the diagonal, LDL^T fallback (default)
+  direct,    ///< sparse LDL^T factorisation every step
+  pcg_ldlt   ///< conjugate gradients preconditioned by an earlier step's LDL^T factor
 };
 
 template <Scalar S = double>
 struct implicit_params {
   implicit_method method = implicit_method::pcg;
-  /// pcg stop: residual reduction |b - A x| / |b - A x0| [-], in (0, 1e-3] (file comment; its
-  /// effect on the R3 breakdowns: docs/performance.md "Implicit flow step").
+  /// pcg and pcg_ldlt stop: residual reduction |b - A x| / |b - A x0| [-], in (0, 1e-3] (file
+  /// comment; its effect on the R3 breakdowns: docs/performance.md "Flow step").
   S tolerance = S(1e-10);
-  /// CG iterations before the step is solved by the direct factorisation instead, >= 1 (100:
+  /// pcg: CG iterations before the step is solved by the direct factorisation instead, >= 1 (100:
   /// about the cost of one factorisation on bench_coupled's 30 000 domains).
   int max_iterations = 100;
+  /// pcg_ldlt: CG iterations on the old factor before the step factorises its own matrix and
+  /// solves directly instead, >= 1 (one iteration on the old factor costs about 1/10 of a
+  /// factorisation on bench_coupled's 30 000 domains; docs/flow.md "Implicit solve").
+  int refactor_iterations = 4;
   void validate() const {
     if (!(tolerance > 0 && tolerance <= S(1e-3))) throw_invalid("tolerance", double(tolerance), "(0, 1e-3]");
     require_at_least("max_iterations", double(max_iterations), 1.0);
+    require_at_least("refactor_iterations", double(refactor_iterations), 1.0);
   }
 };
 
@@ -88,6 +109,7 @@ struct implicit_stats {
   std::uint64_t steps = 0;            ///< step() calls
   std::uint64_t cg_iterations = 0;    ///< CG iterations in all
   std::uint64_t fallbacks = 0;        ///< pcg steps that did not converge and were solved directly
+  std::uint64_t factorisations = 0;   ///< LDL^T factorisations (direct: one per step)
   int last_iterations = 0;            ///< CG iterations of the last step (0: direct, or x0 already exact)
   bool last_fallback = false;         ///< the last step fell back to the direct solve
 };
@@ -114,6 +136,18 @@ class implicit_solver {
 
   /// Forget the analysed pattern (call when the network object is replaced in place).
   void reset() { net_ = nullptr; }
+
+  /// pcg_ldlt state for a bit-identical restart (flow/coupling_checkpoint.hpp): the matrix
+  /// values the factor in use was computed from (empty: none).
+  std::span<const S> factor_values() const {
+    return factor_valid_ ? std::span<const S>(factor_values_) : std::span<const S>();
+  }
+  /// Restores factor_values(): the values are factorised at the next step (on the pattern of
+  /// its network; a length that does not fit it throws there).
+  void restore_factor(std::vector<S> values) {
+    net_ = nullptr;
+    pending_factor_ = std::move(values);
+  }
 
   /// \brief Extra storage C_d [m^3/Pa] per domain (file comment), each >= 0 and finite; an
   /// empty span removes it. Its length must equal the network's domain count at step().
@@ -210,13 +244,21 @@ class implicit_solver {
   std::span<const S> floor_added() const { return floor_; }
 
  private:
-  void solve_direct() {
+  // A_ factorised (ldlt_); pcg_ldlt keeps the factorised values for a checkpoint (factor_values()).
+  void factorise() {
     if (!ldlt_analyzed_) {
       ldlt_.analyzePattern(A_);
       ldlt_analyzed_ = true;
     }
     ldlt_.factorize(A_);
     if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow matrix factorisation failed");
+    ++stats_.factorisations;
+    factor_valid_ = true;
+    if (p_.method == implicit_method::pcg_ldlt) factor_values_.assign(A_.valuePtr(), A_.valuePtr() + A_.nonZeros());
+  }
+
+  void solve_direct() {
+    factorise();
     x_ = ldlt_.solve(rhs_);
     if (ldlt_.info() != Eigen::Success) throw simulation_error("hfdem: implicit flow solve failed");
   }
@@ -227,6 +269,7 @@ class implicit_solver {
     stats_.last_iterations = 0;
     stats_.last_fallback = false;
     if (p_.method == implicit_method::direct || nd_ == 0) return solve_direct();
+    if (p_.method == implicit_method::pcg_ldlt) return solve_pcg_ldlt(st);
     // warm start x0 = the last pressures (exact on the Dirichlet rows, whose r0 is 0)
     for (std::size_t d = 0; d < nd_; ++d) x_[Eigen::Index(d)] = st.pressure[d];
     r0_.noalias() = rhs_ - A_.template selfadjointView<Eigen::Lower>() * x_;
@@ -248,6 +291,51 @@ class implicit_solver {
     ++stats_.fallbacks;   // not converged within max_iterations: the direct solve
     stats_.last_fallback = true;
     solve_direct();
+  }
+
+  // pcg_ldlt (file comment): CG on A dx = b - A x0 preconditioned by the factor of the matrix
+  // last factorised, M = L D L^T. The Dirichlet rows of this step are rows of the identity
+  // without coupling, so their residual stays 0 when the preconditioned residual is masked
+  // there (the preconditioner is then M^-1 restricted to the free rows, still SPD).
+  void solve_pcg_ldlt(const flow_state<S>& st) {
+    if (!factor_valid_) return solve_direct();
+    for (std::size_t d = 0; d < nd_; ++d) x_[Eigen::Index(d)] = st.pressure[d];
+    fixed_rows_.clear();
+    for (std::size_t d = 0; d < nd_; ++d)
+      if (st.fixed[d]) fixed_rows_.push_back(Eigen::Index(d));
+    const auto A = A_.template selfadjointView<Eigen::Lower>();
+    r0_.noalias() = rhs_ - A * x_;
+    const S r2 = r0_.squaredNorm();
+    if (!(r2 > S(0))) return;   // x0 solves it (nothing changed)
+    const S stop = p_.tolerance * p_.tolerance * r2;
+    auto precondition = [&] {
+      z_ = ldlt_.solve(r0_);
+      for (const Eigen::Index d : fixed_rows_) z_[d] = S(0);
+    };
+    precondition();
+    dx_ = z_;   // the search direction
+    S rz = r0_.dot(z_);
+    int it = 0;
+    bool converged = false;
+    while (it < p_.refactor_iterations) {
+      q_cg_.noalias() = A * dx_;
+      const S alpha = rz / dx_.dot(q_cg_);
+      x_ += alpha * dx_;
+      r0_ -= alpha * q_cg_;
+      ++it;
+      if (r0_.squaredNorm() <= stop) {
+        converged = true;
+        break;
+      }
+      precondition();
+      const S rz_new = r0_.dot(z_);
+      dx_ = z_ + (rz_new / rz) * dx_;
+      rz = rz_new;
+    }
+    stats_.last_iterations = it;
+    stats_.cg_iterations += std::uint64_t(it);
+    if (converged) return;
+    solve_direct();   // the old factor no longer fits: this step's own (the new M)
   }
 
   // Pattern: every diagonal, and (max(a,b), min(a,b)) for every internal pipe.
@@ -275,6 +363,16 @@ class implicit_solver {
     for (std::size_t k = 0; k < np_; ++k)
       if (!pipes[k].to_reservoir) off_[k] = find(std::max(pipes[k].a, pipes[k].b), std::min(pipes[k].a, pipes[k].b));
     ldlt_analyzed_ = cg_analyzed_ = false;   // analysed when first needed
+    factor_valid_ = false;
+    if (!pending_factor_.empty()) {   // restored by load_state(): factorise the saved matrix
+      if (pending_factor_.size() != std::size_t(A_.nonZeros()))
+        throw invalid_parameter("hfdem: parameter 'implicit_solver state' has " + std::to_string(pending_factor_.size()) +
+                                " matrix entries, the network's pattern " + std::to_string(A_.nonZeros()));
+      std::copy(pending_factor_.begin(), pending_factor_.end(), A_.valuePtr());
+      factorise();
+      --stats_.factorisations;   // a restored factor, not one of this run's
+      pending_factor_.clear();
+    }
     rhs_.resize(Eigen::Index(nd_));
     x_.resize(Eigen::Index(nd_));
     net_ = &net;
@@ -290,8 +388,12 @@ class implicit_solver {
   Eigen::SimplicialLDLT<matrix, Eigen::Lower> ldlt_;
   Eigen::ConjugateGradient<matrix, Eigen::Lower, preconditioner> cg_;
   bool ldlt_analyzed_ = false, cg_analyzed_ = false;
+  bool factor_valid_ = false;             ///< ldlt_ holds a factor of this pattern
+  std::vector<S> factor_values_;          ///< pcg_ldlt: the matrix values ldlt_ factorised
+  std::vector<S> pending_factor_;         ///< load_state(): values to factorise at the next analyze
+  std::vector<Eigen::Index> fixed_rows_;
   std::vector<std::size_t> diag_, off_;
-  Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_, r0_, dx_;
+  Eigen::Matrix<S, Eigen::Dynamic, 1> rhs_, x_, r0_, dx_, z_, q_cg_;
   std::vector<S> q_, qv_, floor_;
   std::vector<S> extra_;   ///< extra compliance per domain [m^3/Pa] (empty: none)
 };
