@@ -2,7 +2,8 @@
 /// \file Shared pieces of the two SPEC §3 (R2) flow-validation examples: the command line
 /// (--out DIR, --scheme explicit|implicit, --quiet, --checkpoint-every N[s], --restart FILE,
 /// --overwrite; errors exit with status 2, common/exit_codes.hpp),
-/// checkpoint / restart helpers (io/coupled_checkpoint.hpp, checkpointing.hpp), a rigid square
+/// checkpoint / restart helpers (io/coupled_checkpoint.hpp, checkpointing.hpp), the output
+/// folder of a run with its run key and restart checks (output_folder.hpp), a rigid square
 /// disc packing as a simulation, the step-time schedule for the implicit solver, error norms,
 /// the domain VTK file and the profile pictures (tools/flow_profiles.py).
 #pragma once
@@ -18,6 +19,7 @@
 
 #include "checkpointing.hpp"
 #include "json_output.hpp"
+#include "output_folder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -132,6 +134,26 @@ inline void check_run(const hfdem::io::archive_reader& r, const std::string& exa
 }
 inline void put_run(hfdem::io::archive_writer& w, const std::string& example, const options& o) {
   example_checkpoint::put_run(w, example, o.run_text);
+}
+
+/// Runs `body` (returning the exit code) inside the output folder o.out of `example`
+/// (output_folder.hpp): the folder's lock, the fresh/overwrite rule and the run key of
+/// `example` + o.run_text; a restart is first checked against its checkpoint (damage, example,
+/// options) and then against the folder's key, so a restart into another run's folder is
+/// refused before anything in it changes. summary.json is committed after `body` returned.
+/// The folder is neither copyable nor movable, so it lives here, around the call.
+template <class Body>
+int run_in_output_folder(const options& o, const std::string& example, Body&& body) {
+  const std::string key = example_output::output_folder::run_key(example + " " + o.run_text);
+  const example_output::output_folder folder(o.out, example,
+                                             {.overwrite = o.overwrite, .restart = !o.restart.empty(), .run_key = key});
+  if (!o.restart.empty()) {
+    check_run(hfdem::io::archive_reader(o.restart, hfdem::io::checkpoint_version), example, o);
+    folder.require_run_key(key);
+  }
+  const int rc = body();
+  folder.commit_summary();
+  return rc;
 }
 
 /// Adds one fixed disc; contacts are found by the simulation's search.

@@ -293,16 +293,8 @@ int main(int argc, char** argv) {
   options o = parse(argc, argv, "flow_linear");
   o.run_text = run_options_text(o);
   return example_exit::run_main("flow_linear", [&] {
-    // the folder's run key: a restart continues only the folder of a run with these options
-    const std::string key = example_output::output_folder::run_key("flow_linear " + o.run_text);
-    const example_output::output_folder folder(o.out, "flow_linear",
-                                               {.overwrite = o.overwrite, .restart = !o.restart.empty(), .run_key = key});
-    if (!o.restart.empty()) {  // the checkpoint's own checks (damage, example, options), then the folder's key
-      check_run(io::archive_reader(o.restart, io::checkpoint_version), "flow_linear", o);
-      folder.require_run_key(key);
-    }
-    const int rc = o.scheme == "explicit" ? main_for<fl::explicit_solver<double>>(o) : main_for<fl::implicit_solver<double>>(o);
-    folder.commit_summary();
-    return rc;
+    return run_in_output_folder(o, "flow_linear", [&] {
+      return o.scheme == "explicit" ? main_for<fl::explicit_solver<double>>(o) : main_for<fl::implicit_solver<double>>(o);
+    });
   });
 }

@@ -276,16 +276,8 @@ int main(int argc, char** argv) {
     hfdem::require_finite("--cut", xo.cut);
     o.run_text = run_options_text(o, "radius=" + option_number(xo.R) + " plug=" + (xo.plug ? "1" : "0") +
                                          " cut=" + option_number(xo.cut));
-    // the folder's run key: a restart continues only the folder of a run with these options
-    const std::string key = example_output::output_folder::run_key("flow_radial " + o.run_text);
-    const example_output::output_folder folder(o.out, "flow_radial",
-                                               {.overwrite = o.overwrite, .restart = !o.restart.empty(), .run_key = key});
-    if (!o.restart.empty()) {  // the checkpoint's own checks (damage, example, options), then the folder's key
-      check_run(io::archive_reader(o.restart, io::checkpoint_version), "flow_radial", o);
-      folder.require_run_key(key);
-    }
-    const int rc = o.scheme == "explicit" ? run<fl::explicit_solver<double>>(o, xo) : run<fl::implicit_solver<double>>(o, xo);
-    folder.commit_summary();
-    return rc;
+    return run_in_output_folder(o, "flow_radial", [&] {
+      return o.scheme == "explicit" ? run<fl::explicit_solver<double>>(o, xo) : run<fl::implicit_solver<double>>(o, xo);
+    });
   });
 }
