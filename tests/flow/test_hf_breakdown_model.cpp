@@ -13,6 +13,8 @@
 #include <hfdem/flow/pressure_forces.hpp>
 #include <hfdem/io/simulation_output.hpp>
 
+#include "support/hf_rigs.hpp"
+
 #include <array>
 #include <cmath>
 #include <vector>
@@ -26,15 +28,11 @@ namespace {
 /// A 3 cm mortar square with a 6 mm wellbore, unstressed (the servo's minimum confinement), no
 /// notch, R_min 0.6 mm, aperture given (no calibration: the forces do not depend on it).
 ex::hf_params unstressed_case() {
-  ex::hf_params p{};
-  p.sample = {"test", "mortar", 0.03, 6e-3, 0.02, 0.0, 0.0, ex::notch_direction::none, 0.02, 0.15};
-  p.r_min = 0.6e-3;
+  auto p = hfdem::test::small_hf_rig(0.0, 0.0, ex::notch_direction::none);
   p.seed = 1;
   p.settle_cycles = 1000;
   p.aperture = fl::residual_closure::params{.residual_aperture = 1e-7, .half_closure_force = 10.0};
   p.max_time = 200;
-  p.scheme.pressure_step = 0.1e6;
-  p.scheme.force_relaxation = 0.5;  // the recorded figures were made with omega = 0.5 (the library default is 0.25)
   return p;
 }
 

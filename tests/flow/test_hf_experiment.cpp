@@ -8,6 +8,8 @@
 #include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/experiment/hydraulic_fracture.hpp>
 
+#include "support/hf_rigs.hpp"
+
 #include <cmath>
 #include <map>
 #include <vector>
@@ -21,14 +23,10 @@ constexpr double pi = 3.14159265358979323846;
 
 /// A 3 cm mortar square, 6 mm wellbore, sigma_H = 8 MPa along x, sigma_h = 2 MPa, R_min 0.6 mm.
 ex::hf_params small_case(std::uint64_t seed, ex::notch_direction notch) {
-  ex::hf_params p{};
-  p.sample = {"test", "mortar", 0.03, 6e-3, 0.02, 8e6, 2e6, notch, 0.02, 0.15};
-  p.r_min = 0.6e-3;
+  auto p = hfdem::test::small_hf_rig(8e6, 2e6, notch);
   p.seed = seed;
   p.settle_cycles = 1000;
   p.max_time = 200;
-  p.scheme.pressure_step = 0.1e6;  // the recorded figures were made at 0.1 MPa (4x faster than the 0.025 MPa default)
-  p.scheme.force_relaxation = 0.5;  // the recorded figures were made with omega = 0.5 (the library default is 0.25)
   return p;
 }
 

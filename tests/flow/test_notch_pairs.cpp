@@ -6,16 +6,14 @@
 
 #include <hfdem/experiment/hydraulic_fracture.hpp>
 
+#include "support/hf_rigs.hpp"
+
 namespace ex = hfdem::experiment;
 
 namespace {
 ex::hf_params rig() {
-  ex::hf_params p{};
-  p.sample = {"test", "mortar", 0.03, 6e-3, 0.02, 4e6, 4e6, ex::notch_direction::along_sigma_H, 0.02, 0.15};
-  p.r_min = 0.6e-3;
+  auto p = hfdem::test::small_hf_rig(4e6, 4e6, ex::notch_direction::along_sigma_H);
   p.settle_cycles = 200;
-  p.scheme.pressure_step = 0.1e6;  // the recorded figures were made at 0.1 MPa (4x faster than the 0.025 MPa default)
-  p.scheme.force_relaxation = 0.5;  // the recorded figures were made with omega = 0.5 (the library default is 0.25)
   p.aperture = hfdem::flow::residual_closure::params{.residual_aperture = 1e-6, .half_closure_force = 100.0};
   return p;
 }
