@@ -2,7 +2,8 @@
 # ${FOLDERS} (and fuzz_replay) with ${JOBS} jobs, run each test executable (doctest arguments
 # ${ARGS_<folder>}: test cases left out for time) and the fuzz replay (${FUZZ_MUTATIONS}
 # mutations per seed); a sanitizer report aborts the executable (-fno-sanitize-recover=all),
-# which fails this script. ${SKIP_SOURCES}: test sources left out of the scratch build (time).
+# which fails this script. ${SKIP_SOURCES}: test sources left out of the scratch build (time);
+# ${UNITY_FOLDERS}: folders compiled as one source each (tests/CMakeLists.txt hfdem_unity_source).
 # Leak checking is off: LeakSanitizer needs ptrace, which sandboxes and containers often
 # forbid; the address and UB checks do not. Prints the time of the build and of each run.
 function(run)
@@ -19,11 +20,16 @@ endfunction()
 if(NOT JOBS)
   set(JOBS 2)
 endif()
-set(flags "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g")
+# GCC's flow-based warnings see the sanitizers' instrumentation, and GCC 12 -O1 with it reports
+# `maybe-uninitialized` on the copy of a std::optional<Eigen::Vector2d> that is engaged only when
+# set (flow::coupling_params::wellbore_point, copied in lab/permeameter.hpp): warnings, not errors,
+# here; the Release build keeps -Werror on all of them.
+set(flags "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g -Wno-error=maybe-uninitialized -Wno-error=array-bounds -Wno-error=stringop-overflow")
 string(TIMESTAMP t0 "%s")
 run(${CMAKE_COMMAND} -S ${HFDEM_SRC} -B ${WORK} -DCMAKE_BUILD_TYPE=None
     "-DCMAKE_CXX_FLAGS=${flags}" -DHFDEM_BUILD_EXAMPLES=OFF -DHFDEM_BUILD_BENCH=OFF
-    -DHFDEM_INSIDE_SANITIZER_BUILD=ON "-DHFDEM_SANITIZE_SKIP_SOURCES=${SKIP_SOURCES}")
+    -DHFDEM_INSIDE_SANITIZER_BUILD=ON "-DHFDEM_SANITIZE_SKIP_SOURCES=${SKIP_SOURCES}"
+    "-DHFDEM_SANITIZE_UNITY_FOLDERS=${UNITY_FOLDERS}")
 set(targets)
 foreach(f ${FOLDERS})
   list(APPEND targets test_${f})

@@ -3,11 +3,14 @@
 # of the readers (tests/fuzz, 300 mutations per seed instead of the Release ctest's 2000); any
 # report fails the test (-fno-sanitize-recover). The scratch build is built without NDEBUG, so
 # toml++'s internal assertions are on during the replay (docs/failure.md "Fuzzing the readers").
-# Folders left out for CI time (docs/failure.md "Sanitizer ctest"): model and optimize (the
-# calibration suites), flow and specimen (whole-specimen genesis and coupled runs; not measured
-# under the sanitizers yet). run_sanitized.cmake also takes ARGS_<folder> (doctest arguments,
-# e.g. --test-case-exclude) and SKIP_SOURCES (test sources left out of the scratch build) for a
-# subset of a folder. HFDEM_SANITIZE_TESTS=OFF skips the test.
+# Two ctests, so that ctest -j2 builds and runs them side by side: the small folders with the
+# fuzz replay, and the flow and specimen tests in a scratch build of their own. The flow tests
+# are compiled as one source (UNITY_FOLDERS, tests/CMakeLists.txt hfdem_unity_source) and run
+# without their four whole-experiment studies (ARGS_flow: 53 of the folder's 60 s in Release,
+# each an ensemble of full hydraulic-fracturing runs); the specimen tests (genesis, natural
+# fractures) run whole. Left out for CI time (docs/failure.md "Sanitizer ctest"): model,
+# optimize and lab (the calibration suites and laboratory rigs). run_sanitized.cmake also takes
+# SKIP_SOURCES (test sources left out of the scratch build). HFDEM_SANITIZE_TESTS=OFF skips both.
 option(HFDEM_SANITIZE_TESTS "Build and run the unit tests under ASan+UBSan as a ctest" ON)
 if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
   add_test(NAME "sanitize: unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -18,5 +21,15 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       -DFUZZ_MUTATIONS=300
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
+    PROPERTIES TIMEOUT 3000)
+  add_test(NAME "sanitize: flow and specimen unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
+    COMMAND ${CMAKE_COMMAND}
+      -DHFDEM_SRC=${PROJECT_SOURCE_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sanitize_flow
+      "-DFOLDERS=specimen;flow"
+      -DUNITY_FOLDERS=flow
+      "-DARGS_flow=--test-case-exclude=unstressed?un-notched*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
+  set_tests_properties("sanitize: flow and specimen unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
     PROPERTIES TIMEOUT 3000)
 endif()
