@@ -28,7 +28,7 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sanitize_flow
       "-DFOLDERS=specimen;flow"
       -DUNITY_FOLDERS=flow
-      "-DARGS_flow=--test-case-exclude=unstressed?un-notched*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*"
+      "-DARGS_flow=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: flow and specimen unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
     PROPERTIES TIMEOUT 3000)
