@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace ex = hfdem::experiment;
@@ -168,121 +169,186 @@ std::pair<double, double> ring_average(const ex::hf_simulation& sim, v2 c, doubl
   return {srr / area, stt / area};
 }
 
+/// Hoop force across the rays from the centre, per unit thickness, averaged over `rays` rays:
+/// the sum of f . e_theta over the contacts whose branch (centre to centre) crosses a ray at a
+/// radius in [r0, r1], f the force on the disc on the +theta side (compression +). Equals the
+/// integral of sigma_tt dr over [r0, r1] without any averaging volume.
+double hoop_force(const ex::hf_simulation& sim, v2 c, double r0, double r1, int rays = 72) {
+  double tot = 0;
+  for (int q = 0; q < rays; ++q) {
+    const double th = 2 * hfdem::pi * q / rays;
+    const v2 u(std::cos(th), std::sin(th)), e(-u.y(), u.x());
+    for (std::size_t k = 0; k < sim.contacts.size(); ++k) {
+      const auto [i, j] = sim.contacts.pair[k];
+      const v2 xi = sim.particles.position[i] - c, xj = sim.particles.position[j] - c;
+      const double si = xi.dot(e), sj = xj.dot(e);
+      if ((si < 0) == (sj < 0)) continue;
+      const double rr = (xi + si / (si - sj) * (xj - xi)).dot(u);
+      if (rr < r0 || rr > r1) continue;
+      tot += (sj < 0 ? -1.0 : 1.0) * v2(sim.contacts.force[k]).dot(e);  // contacts.force acts on j
+    }
+  }
+  return tot / rays / sim.particles.thickness;
+}
+
 struct kirsch_measurement {
-  double a = 0;              ///< radius of the wellbore polygon (mean distance of its discs) [m]
+  double a = 0;                    ///< radius of the wellbore polygon (mean distance of its discs) [m]
   std::vector<double> d_rr, d_tt;  ///< change of the ring averages from P = 0 at each pressure [Pa]
   std::size_t cracks = 0;
   double wall_force_ratio = 0;     ///< thesis / exact outward radial wall force at the start [-]
+  std::vector<double> d_layer;     ///< change of the hoop force in the wall layer, rays over 0 .. 1.5 a [N/m]
 };
 
-/// A 10 cm mortar square, 6 mm wellbore, isotropic 5 MPa, no notch, R_min 0.6 mm; the wellbore
-/// pressure's forces (form `form`, only the wellbore domain pressurised: before any break) are
-/// applied and the specimen brought to equilibrium (network force ratio < 1e-3) at each
-/// pressure; ring averages over 1.5-4 a against the frame brought to equilibrium the same way
-/// at P = 0.
-kirsch_measurement measure_kirsch(fl::pressure_force_form form, const std::vector<double>& pressures) {
+/// Brings `sim` to equilibrium (network force ratio < 1e-3) under the wellbore pressure P's forces
+/// of `form` (only the wellbore domain pressurised: before any break); the forces follow the
+/// wall as it moves (rewritten every 50 steps, at least 2000 steps). `applied` holds the forces
+/// added to applied_force so far.
+void settle_under(ex::hydraulic_fracture& hf, fl::pressure_force_form form, double P, std::vector<v2>& applied) {
+  auto& sim = hf.sim();
+  const auto& net = hf.flow().network();
+  const int nf = hfdem::specimen::genesis_params{}.floater_contacts;
+  for (int k = 0; k < 400 && (k < 40 || hfdem::specimen::network_force_ratio(sim, nf) > 1e-3); ++k) {
+    std::vector<double> pd(net.num_domains(), 0.0);
+    pd[net.wellbore()] = P;
+    const auto f = fl::pressure_forces<double>(net, std::span<const v2>(sim.particles.position),
+                                               std::span<const double>(sim.particles.radius), pd, form);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      sim.particles.applied_force[i] += f[i] - applied[i];
+      applied[i] = f[i];
+    }
+    sim.run(50);
+  }
+}
+
+/// A 10 cm mortar square, 6 mm wellbore, isotropic 5 MPa, no notch, R_min `r_min`, seed 1 (R_min
+/// 0.4 mm: about 9 200 discs, 32 on the wellbore wall); built once. For each of the `forms`
+/// (1: exact; 2: exact, thesis): from the built state, the frame brought to equilibrium at P =
+/// 0, then at each pressure; ring averages over 1.5-4 a and the wall layer's hoop force.
+std::array<kirsch_measurement, 2> measure_kirsch(const std::vector<double>& pressures, double r_min, int forms = 2) {
   ex::hf_params p = unstressed_case();
   p.sample.side = 0.10;
   p.sample.sigma_H = p.sample.sigma_h = 5e6;
+  p.r_min = r_min;
   ex::hydraulic_fracture hf(p);
   hf.build();
-  auto& sim = hf.sim();
+  const ex::hf_simulation built = hf.sim();
   const auto& net = hf.flow().network();
   const std::size_t wb = net.wellbore();
   const v2 c(hf.centre().x, hf.centre().y);
-  kirsch_measurement m;
   const auto cyc = net.domain_cycle(wb);
-  for (std::size_t v : cyc) m.a += (sim.particles.position[v] - c).norm();
-  m.a /= double(cyc.size());
-  {
-    std::vector<double> pd(net.num_domains(), 0.0);
-    pd[wb] = 1e6;
-    const auto x = std::span<const v2>(sim.particles.position);
-    const auto r = std::span<const double>(sim.particles.radius);
-    const auto fe = fl::pressure_forces<double>(net, x, r, pd, fl::pressure_force_form::edge);
-    const auto ft = fl::pressure_forces<double>(net, x, r, pd, fl::pressure_force_form::thesis);
-    double se = 0, st = 0;
-    for (std::size_t v : cyc) {
-      const v2 out = (x[v] - c).normalized();
-      se += fe[v].dot(out);
-      st += ft[v].dot(out);
-    }
-    m.wall_force_ratio = st / se;
-  }
-  std::vector<v2> applied(sim.particles.size(), v2::Zero());
-  std::pair<double, double> base{};
-  std::vector<double> stages = {0.0};
-  stages.insert(stages.end(), pressures.begin(), pressures.end());
-  const int nf = hfdem::specimen::genesis_params{}.floater_contacts;
-  for (std::size_t s = 0; s < stages.size(); ++s) {
-    const double P = stages[s];
-    // the forces follow the wall as it moves: rewritten every 50 steps, at least 2000 steps
-    for (int k = 0; k < 400 && (k < 40 || hfdem::specimen::network_force_ratio(sim, nf) > 1e-3); ++k) {
+  std::array<kirsch_measurement, 2> out;
+  for (int f = 0; f < forms; ++f) {
+    const auto form = f == 0 ? fl::pressure_force_form::edge : fl::pressure_force_form::thesis;
+    hf.sim() = built;
+    auto& sim = hf.sim();
+    kirsch_measurement& m = out[f];
+    for (std::size_t v : cyc) m.a += (sim.particles.position[v] - c).norm();
+    m.a /= double(cyc.size());
+    {
       std::vector<double> pd(net.num_domains(), 0.0);
-      pd[wb] = P;
-      const auto f = fl::pressure_forces<double>(net, std::span<const v2>(sim.particles.position),
-                                                 std::span<const double>(sim.particles.radius), pd, form);
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        sim.particles.applied_force[i] += f[i] - applied[i];
-        applied[i] = f[i];
+      pd[wb] = 1e6;
+      const auto x = std::span<const v2>(sim.particles.position);
+      const auto r = std::span<const double>(sim.particles.radius);
+      const auto fe = fl::pressure_forces<double>(net, x, r, pd, fl::pressure_force_form::edge);
+      const auto ft = fl::pressure_forces<double>(net, x, r, pd, fl::pressure_force_form::thesis);
+      double se = 0, st = 0;
+      for (std::size_t v : cyc) {
+        const v2 o = (x[v] - c).normalized();
+        se += fe[v].dot(o);
+        st += ft[v].dot(o);
       }
-      sim.run(50);
+      m.wall_force_ratio = st / se;
     }
-    const auto now = ring_average(sim, c, 1.5 * m.a, 4 * m.a);
-    if (s == 0) {
-      base = now;
-      continue;
+    std::vector<v2> applied(sim.particles.size(), v2::Zero());
+    settle_under(hf, form, 0.0, applied);
+    const auto base = ring_average(sim, c, 1.5 * m.a, 4 * m.a);
+    const double layer0 = hoop_force(sim, c, 0, 1.5 * m.a);
+    for (double P : pressures) {
+      settle_under(hf, form, P, applied);
+      const auto now = ring_average(sim, c, 1.5 * m.a, 4 * m.a);
+      m.d_rr.push_back(now.first - base.first);
+      m.d_tt.push_back(now.second - base.second);
+      m.d_layer.push_back(hoop_force(sim, c, 0, 1.5 * m.a) - layer0);
     }
-    m.d_rr.push_back(now.first - base.first);
-    m.d_tt.push_back(now.second - base.second);
+    m.cracks = sim.cracks.size();
   }
-  m.cracks = sim.cracks.size();
-  return m;
+  return out;
 }
 
 }  // namespace
 
-// MODEL.md §10.1: a wellbore pressure P adds the Lame field sigma_rr = P a^2 / r^2, sigma_tt =
-// -P a^2 / r^2 (the far-field terms do not change); its area average over 1.5 a <= r <= 4 a
-// is +-P 2 ln(4 / 1.5) / (4^2 - 1.5^2) = +-0.1427 P, with a = the radius of the wellbore
-// domain's polygon (the pressure acts on the polygon through the wall discs' centres; 4.02 mm
-// here for the 3 mm hole). The servo walls at 5 cm hold the far-field traction, which changes
-// the Lame terms of the ring by at most -4 % (radial) / +4 % (hoop) against the infinite plate.
-// Measured (seed 1, docs/validation.md): exact form 0.761 / 0.769 x Kirsch radial and 0.797 /
-// 0.806 x hoop at P = 5 / 10 MPa; thesis form 1.033 / 1.074 radial, 1.082 / 1.123 hoop; no break.
-// So the acceptance's "within 10 % of Kirsch with the exact form" is not met: the DEM ring
-// carries about 0.8 of the Lame stress of the polygon radius (0.8 x (4.02 / 3)^2 = 1.4 of the
-// carved radius's), and the thesis form's 1.36 x stronger push lands near Kirsch by excess.
-// Asserted: no break (the elastic stage), the change is linear in P (the ratios at 5 and 10 MPa
-// agree within 3 %), radial and hoop changes are equal and opposite within 0.06 of Kirsch (the
-// Lame shape), thesis / exact equals the measured wall-force ratio within 5 %, and the exact
-// form's ratios equal their recorded values within 5 %.
-TEST_CASE("Kirsch (MODEL.md §10.1): ring averages of the stress change around the pressurised wellbore, exact and thesis forms") {
+// MODEL.md §10.1: a wellbore pressure P adds the Lame field; on a body whose outer boundary at b
+// holds its traction (the servo walls) it is sigma_rr = P a^2/(b^2 - a^2) (b^2/r^2 - 1), sigma_tt
+// = -P a^2/(b^2 - a^2) (b^2/r^2 + 1) (b -> infinity: +-P a^2/r^2). Its area average over 1.5 a
+// <= r <= 4 a with <1/r^2> = 2 ln(4/1.5) / ((16 - 2.25) a^2) is the reference, a = the radius of
+// the wellbore domain's polygon (the pressure acts on the polygon through the wall discs'
+// centres), b = half the side (the square's inscribed circle; it moves the reference by -4 %
+// radial / +4 % hoop against the infinite plate). Why R_min 0.4 mm and not the coarser 0.6 mm
+// (docs/validation.md "Kirsch"): with 17 wall discs on a 4 mm polygon (R_min 0.6 mm, seeds 1
+// and 2) the first disc layer carries 1.3 x the Lame hoop force between a and 1.5 a, so only
+// 0.73-0.78 (radial) / 0.80-0.82 (hoop) of the Lame field reaches the ring; with 32 wall discs
+// (R_min 0.4 mm) the layer carries 0.95 x and the ring follows the finite-body solution.
+// Measured (seed 1): exact form 0.98 / 0.97 x the reference (radial / hoop), thesis form 1.3 x
+// (its push on the wall is 1.35 x the exact resultant). Asserted: no break (the elastic stage),
+// exact form within 10 % of the reference at both pressures (the acceptance), linear in P (the
+// ratios at 5 and 10 MPa agree within 3 %), thesis / exact = the measured wall-force ratio
+// within 5 %, and the thesis form more than 20 % above the reference (how far it departs).
+TEST_CASE("Kirsch (MODEL.md §10.1): ring averages around the pressurised wellbore within 10 % with the exact form; the thesis form's departure") {
   const std::vector<double> P = {5e6, 10e6};
-  const double g = 2 * std::log(4 / 1.5) / (16 - 2.25);
-  std::array<kirsch_measurement, 2> m;
+  const auto m = measure_kirsch(P, 0.4e-3);
+  const double b = 0.05, g = 2 * std::log(4 / 1.5) / (16 - 2.25);
+  double ratio[2][2][2];  // [form][pressure][rr, tt] measured / reference
   for (int f = 0; f < 2; ++f) {
-    const auto form = f == 0 ? fl::pressure_force_form::edge : fl::pressure_force_form::thesis;
-    m[f] = measure_kirsch(form, P);
-    for (std::size_t k = 0; k < P.size(); ++k)
-      MESSAGE(fl::pressure_force_form_name(form) << " P " << P[k] / 1e6 << " MPa, a " << m[f].a * 1e3 << " mm: d sigma_rr "
-                                                 << m[f].d_rr[k] / 1e6 << " MPa (" << m[f].d_rr[k] / (g * P[k])
-                                                 << " x Kirsch), d sigma_tt " << m[f].d_tt[k] / 1e6 << " MPa ("
-                                                 << -m[f].d_tt[k] / (g * P[k]) << " x Kirsch), cracks " << m[f].cracks
-                                                 << ", wall-force ratio thesis / exact " << m[f].wall_force_ratio);
+    const double a = m[f].a, k = a * a / (b * b - a * a), inv = g / (a * a);
+    const double ref_rr = k * (b * b * inv - 1), ref_tt = k * (b * b * inv + 1);  // per unit P
+    for (std::size_t q = 0; q < P.size(); ++q) {
+      ratio[f][q][0] = m[f].d_rr[q] / (ref_rr * P[q]);
+      ratio[f][q][1] = -m[f].d_tt[q] / (ref_tt * P[q]);
+      MESSAGE(std::string(f == 0 ? "exact" : "thesis") << " P " << P[q] / 1e6 << " MPa, a " << a * 1e3 << " mm: d sigma_rr "
+                                            << m[f].d_rr[q] / 1e6 << " MPa (" << ratio[f][q][0]
+                                            << " x finite Lame), d sigma_tt " << m[f].d_tt[q] / 1e6 << " MPa ("
+                                            << ratio[f][q][1] << " x), infinite-plate Kirsch "
+                                            << m[f].d_rr[q] / (g * P[q]) << " / " << -m[f].d_tt[q] / (g * P[q])
+                                            << ", wall layer's hoop force " << -m[f].d_layer[q] / (P[q] * a / 3)
+                                            << " x Lame, cracks " << m[f].cracks << ", wall-force ratio "
+                                            << m[f].wall_force_ratio);
+    }
     CHECK(m[f].cracks == 0);
-    const double rr5 = m[f].d_rr[0] / (g * P[0]), rr10 = m[f].d_rr[1] / (g * P[1]);
-    const double tt5 = -m[f].d_tt[0] / (g * P[0]), tt10 = -m[f].d_tt[1] / (g * P[1]);
-    CHECK(rr10 == doctest::Approx(rr5).epsilon(0.03));
-    CHECK(tt10 == doctest::Approx(tt5).epsilon(0.03));
-    CHECK(std::abs(rr10 - tt10) < 0.06);
+    CHECK(ratio[f][1][0] == doctest::Approx(ratio[f][0][0]).epsilon(0.03));
+    CHECK(ratio[f][1][1] == doctest::Approx(ratio[f][0][1]).epsilon(0.03));
   }
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    CHECK(m[1].d_rr[k] / m[0].d_rr[k] == doctest::Approx(m[0].wall_force_ratio).epsilon(0.05));
-    CHECK(m[1].d_tt[k] / m[0].d_tt[k] == doctest::Approx(m[0].wall_force_ratio).epsilon(0.05));
+  for (std::size_t q = 0; q < P.size(); ++q) {
+    CHECK(std::abs(ratio[0][q][0] - 1) < 0.10);  // the acceptance: exact form within 10 %
+    CHECK(std::abs(ratio[0][q][1] - 1) < 0.10);
+    CHECK(ratio[1][q][0] > 1.2);  // the thesis form departs by its excess push
+    CHECK(ratio[1][q][1] > 1.2);
+    CHECK(m[1].d_rr[q] / m[0].d_rr[q] == doctest::Approx(m[0].wall_force_ratio).epsilon(0.05));
+    CHECK(m[1].d_tt[q] / m[0].d_tt[q] == doctest::Approx(m[0].wall_force_ratio).epsilon(0.05));
   }
-  CHECK(m[0].d_rr[1] / (g * P[1]) == doctest::Approx(0.769).epsilon(0.05));   // recorded, exact form
-  CHECK(-m[0].d_tt[1] / (g * P[1]) == doctest::Approx(0.806).epsilon(0.05));
+}
+
+// Why the coarser packing misses Kirsch (docs/validation.md "Kirsch"): at R_min 0.6 mm the
+// 4 mm wellbore polygon has 17 wall discs, and the disc layer between the pressure line (the
+// polygon through the wall discs' centres, r = a) and 1.5 a carries 1.3 x the Lame hoop force
+// P a (1 - 1/1.5) (measured along 72 rays from the contact forces themselves), so less radial
+// stress reaches the ring: 0.77 / 0.80 x Kirsch (radial / hoop) at seed 1. Radial equilibrium of
+// the layer, d(r sigma_rr)/dr = sigma_tt, closes the budget: r sigma_rr at 1.5 a (from the ring's
+// Lame shape) = the wall push per radian + the layer's hoop force, so the deficit is carried by
+// the wall layer, not lost by the averaging. Asserted (a recorded regression, P = 10 MPa): the
+// layer carries more than 1.2 x the Lame hoop force, the ring 0.70-0.85 x Kirsch.
+TEST_CASE("Kirsch at R_min 0.6 mm: the wall disc layer carries the missing hoop force") {
+  const std::vector<double> P = {10e6};
+  const auto m = measure_kirsch(P, 0.6e-3, 1);
+  const double a = m[0].a, g = 2 * std::log(4 / 1.5) / (16 - 2.25);
+  const double layer = -m[0].d_layer[0] / (P[0] * a / 3), rr = m[0].d_rr[0] / (g * P[0]), tt = -m[0].d_tt[0] / (g * P[0]);
+  MESSAGE("R_min 0.6 mm, a " << a * 1e3 << " mm: ring " << rr << " / " << tt << " x Kirsch (radial / hoop), wall layer "
+                             << layer << " x the Lame hoop force");
+  CHECK(m[0].cracks == 0);
+  CHECK(layer > 1.2);
+  CHECK(rr > 0.70);
+  CHECK(rr < 0.85);
+  CHECK(tt > 0.70);
+  CHECK(tt < 0.85);
 }
 
 // Issue 19 item 1: on an unstressed, un-notched specimen the breakdown is reached when the wall
