@@ -47,6 +47,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 get_target_property(_tomlpp_include tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(test_model SYSTEM PRIVATE ${_tomlpp_include})  # header-only, as the examples
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_model PRIVATE nlohmann_json::nlohmann_json)  # fitted_params.hpp reads fit records
 target_include_directories(test_model PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
 

@@ -645,6 +645,9 @@ int main(int argc, char** argv) {
       fj["crack_free_window"] = crack_free;
       fj["objective_power"] = fp.objective_power;
       j["fit"] = fj;
+      // the fit record hydraulic_fracture reads beside a fitted file (common/fitted_params.hpp):
+      // copy DIR/fitted.toml and DIR/fit.json to examples/calibrate/fitted/<material>.{toml,fit.json}
+      write_json_atomic(folder.path() + "/fit.json", fj);
     }
     write_json_atomic(folder.draft_summary(), j);  // summary.json at the end (commit_summary)
 

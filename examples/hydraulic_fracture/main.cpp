@@ -73,6 +73,7 @@
 #include <vector>
 
 #include "json_output.hpp"
+#include "fitted_params.hpp"
 #include "parameter_toml.hpp"
 
 using example_json::json;
@@ -200,6 +201,7 @@ frame get_frame(const io::archive_reader& r, const std::string& name) {
 int main(int argc, char** argv) {
   CLI::App app{"SPEC R3 hydraulic fracture of one sample (initiation, breakdown, fracture path)"};
   std::string sample = "mortar", out, aperture_file, params_file, every, restart, scenario_file;
+  std::string fitted_dir = example_params::default_fitted_dir();
   std::vector<std::string> pair_flags;
   double kf = ex::spec_fluid_bulk_modulus, tensile = -1, rmin = 0, rate = ex::spec_injection_rate;
   double c_inj = 0;
@@ -218,7 +220,11 @@ int main(int argc, char** argv) {
                  "scenario's [[fracture_pair]] tables)");
   app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
   app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
-  app.add_option("--params", params_file, "micro-parameters (material.toml, e.g. calibrate --fit's fitted.toml; default: SPEC §2 row)");
+  app.add_option("--params", params_file,
+                 "micro-parameters: a material.toml (e.g. calibrate --fit's fitted.toml), or 'spec' for the SPEC §2 row "
+                 "(default: the material's fitted file in --fitted-dir, else the SPEC §2 row)");
+  app.add_option("--fitted-dir", fitted_dir, "folder of the fitted files <material>.toml (+ <material>.fit.json)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--fluid-bulk-modulus", kf, "K_f [Pa] (SPEC: 1e9)");
   app.add_option("--injection-compliance", c_inj,
                  "injection-system compliance per metre of thickness [m^3/Pa/m], added to the wellbore's storage (default 0)");
@@ -287,7 +293,10 @@ int main(int argc, char** argv) {
     p.scheme.pressure_step = pstep;
     p.scheme.dry_pores = dry;
     if (!aperture_file.empty()) p.aperture = example_params::read_aperture(aperture_file);
-    if (!params_file.empty()) p.micro = example_params::material_from(example_params::read_parameter_file(params_file, "--params"));
+    // calibrate, then predict (common/fitted_params.hpp): the material's fitted file by default
+    const example_params::micro_choice micro_src =
+        example_params::choose_micro(p.sample.material, params_file, fitted_dir, shared.study());
+    p.micro = micro_src.micro;
     example_hf::apply_model_preset(shared, p);  // --model study refuses contradicting settings
     // natural fractures of the scenario (experiment/hf_natural_fractures.hpp): fillings by name,
     // geometry checked here, before anything is built or written
@@ -591,7 +600,9 @@ int main(int argc, char** argv) {
     j["half_closure_force_N"] = hf.aperture_law().base.matrix.half_closure_force;
     j["tension_multiplier"] = hf.aperture_law().base.matrix.tension_multiplier;
     j["aperture_source"] = aperture_file.empty() ? std::string("calibrated in place") : aperture_file;
-    j["micro_parameters_source"] = params_file.empty() ? std::string("SPEC §2 table") : params_file;
+    j["micro_parameters_source"] = micro_src.source;
+    j["micro_parameters_choice"] = micro_src.choice;
+    j["micro_parameters_fit"] = micro_src.fit;
     if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / ex::millidarcy;
     j["target_permeability_md"] = p.sample.permeability_md;
     j["fluid_bulk_modulus_Pa"] = p.fluid_bulk_modulus;
