@@ -68,7 +68,7 @@ def table(out, samples, variants, resolution, seeds):
             src = "fitted" if choice == "fitted" else "SPEC §2"
             def g(k):
                 return [j.get(k) for j in js]
-            seeds_done = ", ".join(str(j.get("seed")) for j in js)
+            seeds_done = ", ".join(str(int(j.get("seed"))) for j in js)
             wmin, wmax = min(walls), max(walls)
             rows.append(f"| {s} | {v} ({src}) | {len(js)} (seeds {seeds_done}) | {fmt(g('initiation_pressure_MPa'))} | "
                         f"{fmt(g('first_wellbore_break_pressure_MPa'))} | {fmt(g('breakdown_pressure_MPa'))} | "
