@@ -293,7 +293,7 @@ std::array<kirsch_measurement, 2> measure_kirsch(const std::vector<double>& pres
 // exact form within 10 % of the reference at both pressures (the acceptance), linear in P (the
 // ratios at 5 and 10 MPa agree within 3 %), thesis / exact = the measured wall-force ratio
 // within 5 %, and the thesis form more than 20 % above the reference (how far it departs).
-TEST_CASE("Kirsch (MODEL.md §10.1): ring averages around the pressurised wellbore within 10 % with the exact form; the thesis form's departure") {
+TEST_CASE("Kirsch (MODEL.md §10.1): ring averages around the pressurised wellbore within 10 % with the exact form, and the thesis form's departure") {
   const std::vector<double> P = {5e6, 10e6};
   const auto m = measure_kirsch(P, 0.4e-3);
   const double b = 0.05, g = 2 * std::log(4 / 1.5) / (16 - 2.25);
