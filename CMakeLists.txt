@@ -59,6 +59,7 @@ if(HFDEM_BUILD_TESTS OR HFDEM_BUILD_EXAMPLES OR HFDEM_BUILD_BENCH)
   if(NOT HFDEM_PYTHON)
     find_program(HFDEM_PYTHON NAMES python3)
   endif()
+  add_subdirectory(examples/scenarios)  # hfdem_scenarios: the SPEC scenario drivers, not installed
 endif()
 
 if(HFDEM_BUILD_TESTS)

@@ -7,7 +7,7 @@
 // SPEC-size specimen takes about 15 s of CPU to make. Not registered with ctest.
 //   build/bench/bench_calibration --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
-#include <hfdem/experiment/calibration.hpp>
+#include <hfdem_scenarios/calibration.hpp>
 
 #include <map>
 #ifdef _OPENMP

@@ -13,7 +13,7 @@ foreach(m ${_mains})
   get_filename_component(_name ${_dir} NAME)
   file(GLOB _srcs CONFIGURE_DEPENDS ${_dir}/*.cpp)
   add_executable(${_name} ${_srcs})
-  target_link_libraries(${_name} PRIVATE hfdem_dev CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(${_name} PRIVATE hfdem_scenarios CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   target_include_directories(${_name} SYSTEM PRIVATE ${HFDEM_TOMLPP_INCLUDE})
   target_compile_definitions(${_name} PRIVATE

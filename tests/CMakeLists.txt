@@ -21,7 +21,7 @@ target_compile_definitions(hfdem_test_pch PRIVATE
 # (docs/performance.md). Tests that compare thread counts set them explicitly.
 set(HFDEM_TEST_ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 
-foreach(folder core contact search integrate flow boundary specimen model io analysis optimize lab)
+foreach(folder core contact search integrate flow boundary specimen model io analysis optimize lab scenarios)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(HFDEM_INSIDE_SANITIZER_BUILD)  # sources the sanitizer ctest leaves out (tests/sanitize/tests.cmake)
     foreach(_skip ${HFDEM_SANITIZE_SKIP_SOURCES})
@@ -40,14 +40,17 @@ foreach(folder core contact search integrate flow boundary specimen model io ana
   endif()
 endforeach()
 
-# The examples' parameter files (examples/common/parameter_toml.hpp, toml++) are tested with
-# the calibration (test_model); their JSON files (json_output.hpp, nlohmann-json) with io.
+# The scenario drivers (examples/scenarios, hfdem_scenarios) are tested in tests/scenarios, with
+# the examples' parameter files (examples/common/parameter_toml.hpp, toml++); the examples' JSON
+# files (json_output.hpp, nlohmann-json) with io.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 get_target_property(_tomlpp_include tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(test_model SYSTEM PRIVATE ${_tomlpp_include})  # header-only, as the examples
+target_link_libraries(test_scenarios PRIVATE hfdem_scenarios)
+target_include_directories(test_scenarios SYSTEM PRIVATE ${_tomlpp_include})  # header-only, as the examples
+target_include_directories(test_scenarios PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
+target_link_libraries(test_flow PRIVATE hfdem_scenarios)  # the hydraulic-fracture cases of the coupling tests
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
-target_include_directories(test_model PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
 
 # Extra registrations (python checks, package consumer) live in their own files.

@@ -60,9 +60,9 @@
 // (default 1; 0: reported only) and the SPEC spread as its tolerance (mortar: 1.4 / 3.5 = 40 %).
 #include <CLI/CLI.hpp>
 
-#include <hfdem/experiment/calibration.hpp>
-#include <hfdem/experiment/calibration_fit.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/calibration.hpp>
+#include <hfdem_scenarios/calibration_fit.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/option_diff.hpp>
 #include <hfdem/io/pictures.hpp>

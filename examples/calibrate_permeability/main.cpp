@@ -17,7 +17,7 @@
 // --overwrite: docs/failure.md.
 #include <CLI/CLI.hpp>
 
-#include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem_scenarios/hf_specimen.hpp>
 #include <hfdem/lab/permeameter.hpp>
 #include <hfdem/io/atomic_file.hpp>
 

@@ -7,7 +7,7 @@
 /// uninterrupted one. Written to summary.json as `divergence_margins` beside the limits.
 #pragma once
 #include <hfdem/analysis/divergence_guard.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include "json_output.hpp"
 

@@ -14,7 +14,7 @@
 
 #include <hfdem/analysis/breakdown_criteria.hpp>
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 #include <hfdem/specimen/materials.hpp>
 
 #include "cli_checks.hpp"

@@ -13,8 +13,8 @@
 //    md. A fracture pair (SPEC §6) is two fractures of length l centred at (+b, 0) and (-b, 0),
 //    both at alpha from the sigma_h (y) direction: trace direction 90 - alpha deg from +x.
 #pragma once
-#include <hfdem/experiment/hf_natural_fractures.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hf_natural_fractures.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include "filling_file.hpp"
 #include "scenario_file.hpp"

@@ -20,7 +20,7 @@
 #include "toml_config.hpp"
 
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/specimen/materials.hpp>
 

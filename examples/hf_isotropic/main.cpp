@@ -18,7 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include <hfdem/analysis/pressure_events.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/pictures.hpp>
 

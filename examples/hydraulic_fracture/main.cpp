@@ -46,9 +46,9 @@
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/fracture_pressurisation.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
-#include <hfdem/experiment/hf_tension_twin.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/hf_tension_twin.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/pictures.hpp>
 #include <hfdem/io/simulation_output.hpp>

@@ -14,8 +14,8 @@
 #pragma once
 #include <hfdem/analysis/fracture_pressurisation.hpp>
 #include <hfdem/analysis/interaction_classifier.hpp>
-#include <hfdem/experiment/hf_natural_fractures.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hf_natural_fractures.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/vtk.hpp>
 

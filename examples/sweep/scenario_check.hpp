@@ -7,8 +7,8 @@
 /// name and the fracture geometry in the specimen (hf_fracture_traces), then
 /// validate_hf_params. hydraulic_fracture checks its full command line again when it starts.
 #pragma once
-#include <hfdem/experiment/hf_natural_fractures.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hf_natural_fractures.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include "cli_checks.hpp"
 #include "hf_options.hpp"

@@ -8,7 +8,7 @@
 #include <doctest/doctest.h>
 
 #include <hfdem/analysis/divergence_guard.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include <string>
 

@@ -4,7 +4,7 @@
 // permeameter on a bonded specimen holding one fracture along the flow.
 #include <doctest/doctest.h>
 
-#include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem_scenarios/hf_specimen.hpp>
 #include <hfdem/lab/permeameter.hpp>
 #include <hfdem/flow/aperture/constant_aperture.hpp>
 #include <hfdem/flow/aperture/per_joint_set.hpp>

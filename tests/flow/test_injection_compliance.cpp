@@ -6,7 +6,7 @@
 // Q / (V_w / K_f + C).
 #include <doctest/doctest.h>
 
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
 #include <hfdem/flow/flow_state.hpp>
 

@@ -5,7 +5,7 @@
 // naming the field, and the field tables (core/param_fields.hpp) name every field once.
 #include <doctest/doctest.h>
 
-#include <hfdem/experiment/hf_params.hpp>
+#include <hfdem_scenarios/hf_params.hpp>
 #include <hfdem/flow/aperture/constant_aperture.hpp>
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/flow/implicit_solver.hpp>

@@ -9,7 +9,7 @@
 // dP/dt = Q K_f / (V0 (1 + k_f c)) (fluid and pore storage in series).
 #include <doctest/doctest.h>
 
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include <cmath>
 #include <filesystem>

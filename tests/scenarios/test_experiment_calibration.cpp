@@ -7,8 +7,8 @@
 #include "support/invalid_input.hpp"
 #include "support/mortar_specimens.hpp"
 
-#include <hfdem/experiment/calibration.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/calibration.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/lab/brazilian_test.hpp>
 #include <hfdem/lab/direct_tension.hpp>
 #include <hfdem/lab/uniaxial_test.hpp>

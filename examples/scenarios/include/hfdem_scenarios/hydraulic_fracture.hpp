@@ -15,8 +15,8 @@
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/hf_params.hpp>
-#include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem_scenarios/hf_params.hpp>
+#include <hfdem_scenarios/hf_specimen.hpp>
 #include <hfdem/lab/permeameter.hpp>
 #include <hfdem/flow/aperture/per_class.hpp>
 #include <hfdem/flow/aperture/per_joint_set.hpp>

@@ -10,7 +10,7 @@
 /// sqrt(width height), so its coarse packing has as many discs as a square coarse one.
 #pragma once
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/hydraulic_fracture_samples.hpp>
+#include <hfdem_scenarios/hydraulic_fracture_samples.hpp>
 #include <hfdem/specimen/genesis.hpp>
 
 #include <algorithm>

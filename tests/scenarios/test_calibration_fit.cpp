@@ -9,7 +9,7 @@
 #include <doctest/doctest.h>
 #include "support/invalid_input.hpp"
 
-#include <hfdem/experiment/calibration_fit.hpp>
+#include <hfdem_scenarios/calibration_fit.hpp>
 #include <hfdem/io/csv.hpp>
 
 #include "parameter_toml.hpp"  // examples/common: the examples' TOML parameter files

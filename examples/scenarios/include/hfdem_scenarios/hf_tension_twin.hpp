@@ -8,8 +8,8 @@
 /// breakdown can be compared with the model's own strength, not with the real rock's.
 #pragma once
 #include <hfdem/analysis/breakdown_criteria.hpp>
-#include <hfdem/experiment/calibration.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/calibration.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -4,7 +4,7 @@
 // contact is a smooth joint, and an extra line without a notch is refused.
 #include <doctest/doctest.h>
 
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 namespace ex = hfdem::experiment;
 

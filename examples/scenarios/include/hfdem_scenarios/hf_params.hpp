@@ -9,8 +9,8 @@
 #include <hfdem/analysis/pressure_events.hpp>
 #include <hfdem/core/error.hpp>
 #include <hfdem/core/param_fields.hpp>
-#include <hfdem/experiment/hf_specimen.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/hf_specimen.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/flow/aperture/residual_closure.hpp>
 #include <hfdem/flow/staggered_scheme.hpp>
 #include <hfdem/specimen/materials.hpp>

@@ -8,8 +8,8 @@
 #include <doctest/doctest.h>
 
 #include <hfdem/analysis/pressure_events.hpp>
-#include <hfdem/experiment/hf_tension_twin.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hf_tension_twin.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 #include <hfdem/flow/pressure_forces.hpp>
 #include <hfdem/io/simulation_output.hpp>
 

@@ -6,7 +6,7 @@
 
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include <cmath>
 #include <map>

@@ -34,8 +34,8 @@
 /// and the stop rules, and a split would pass them all between headers.
 #pragma once
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/calibration.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/calibration.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/optimize/nelder_mead.hpp>
 #include <hfdem/specimen/materials.hpp>

@@ -22,7 +22,7 @@
 #pragma once
 #include <hfdem/analysis/interaction_classifier.hpp>
 #include <hfdem/core/error.hpp>
-#include <hfdem/experiment/hf_specimen.hpp>
+#include <hfdem_scenarios/hf_specimen.hpp>
 #include <hfdem/lab/permeameter.hpp>
 #include <hfdem/flow/fracture_permeability.hpp>
 #include <hfdem/lab/filling.hpp>
