@@ -53,7 +53,7 @@ void BM_biaxial_cycle(benchmark::State& state) {
   const made& m = specimen(int(state.range(0)));
   hfdem::simulation<model> sim = m.sim;
   const hfdem::experiment::calibration_params cp;
-  const auto res = hfdem::experiment::run_uniaxial(
+  const auto res = hfdem::lab::run_uniaxial(
       sim, m.vessel, {.confinement = 10e6, .loading = cp.loading, .stop = {.max_steps = 2000}, .equilibrium = m.gp});
   const double h0 = res.initial_height;
   for (auto _ : state) {
@@ -75,10 +75,10 @@ void BM_ucs_test_half_size(benchmark::State& state) {
   single_thread();
   const made& m = specimen(50);
   const hfdem::experiment::calibration_params cp;
-  hfdem::experiment::uniaxial_result r;
+  hfdem::lab::uniaxial_result r;
   for (auto _ : state) {
     hfdem::simulation<model> sim = m.sim;
-    r = hfdem::experiment::run_uniaxial(
+    r = hfdem::lab::run_uniaxial(
         sim, m.vessel, {.confinement = 0, .loading = cp.loading, .stop = cp.ucs_stop, .equilibrium = m.gp});
   }
   state.counters["cycles"] = double(r.steps + r.preparation.cycles);

@@ -96,7 +96,7 @@ using namespace hfdem;
 
 namespace {
 
-void write_curve(const std::string& path, const experiment::test_history& h) {
+void write_curve(const std::string& path, const lab::test_history& h) {
   io::csv_writer w(path, {"step", "axial_strain", "lateral_strain", "axial_stress_MPa", "lateral_stress_MPa", "force_N",
                           "cracks_tension", "cracks_shear"});
   for (const auto& s : h.samples)
@@ -261,10 +261,10 @@ int main(int argc, char** argv) {
   app.add_option("--increment", increment,
                  "UCS/biaxial: strain-controlled, platens close by this strain then hold to equilibrium (0: continuous)");
   app.add_option("--hold-ufr", hold_ufr, "with --increment: a hold ends below this network force ratio (default 1e-2)");
-  double loading_angle = experiment::brazilian_params{}.loading_angle;
+  double loading_angle = lab::brazilian_params{}.loading_angle;
   app.add_option("--brazilian-loading-angle", loading_angle,
                  "Brazilian disc with two flats, loading angle 2a in degrees, 0..60 (0: the round disc)");
-  double platen_friction = experiment::brazilian_params{}.platen_friction;
+  double platen_friction = lab::brazilian_params{}.platen_friction;
   app.add_option("--brazilian-platen-friction", platen_friction, "Brazilian platens' friction coefficient (default 0.5)");
   app.add_option("--threads", threads, "worker threads (seeds and tests in parallel)")->transform(example_cli::whole(1, 1024));
   app.add_flag("--plane-strain", plane_strain, "report E and nu under plane strain (default: plane stress)");
@@ -560,10 +560,10 @@ int main(int argc, char** argv) {
       for (const auto& b : r.biaxial) bp.push_back(b.peak_stress / 1e6);
       s["biaxial_peak_MPa"] = bp;
       // platen rate x this after the first crack (loading_params::cycles_to_peak)
-      if (r.ucs) s["ucs_rate_factor"] = experiment::rate_factor_of(r.ucs->history, p.ucs_test(mat));
+      if (r.ucs) s["ucs_rate_factor"] = lab::rate_factor_of(r.ucs->history, p.ucs_test(mat));
       json bf = json::array();
       for (std::size_t k = 0; k < r.biaxial.size(); ++k)
-        bf.push_back(experiment::rate_factor_of(r.biaxial[k].history, p.biaxial_test(mat, k)));
+        bf.push_back(lab::rate_factor_of(r.biaxial[k].history, p.biaxial_test(mat, k)));
       s["biaxial_rate_factor"] = bf;
       s["wall_time_s"] = r.wall_time;
       seeds_j.push_back(s);

@@ -37,6 +37,7 @@ using example_json::write_json_atomic;
 
 using namespace hfdem;
 namespace ex = hfdem::experiment;
+namespace lab = hfdem::lab;
 
 int main(int argc, char** argv) {
   CLI::App app{"Calibrate the pipe apertures to a target permeability (MODEL.md §8.9)"};
@@ -89,13 +90,13 @@ int main(int argc, char** argv) {
     const auto v = ex::build_hf_specimen(sim, mat, g, sx, sy, srep, [](const auto&) {});
     const double t_spec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto box = specimen::box_of(sim, v);
-    ex::aperture_calibration_params cp{.target_permeability = target_md * ex::millidarcy, .tolerance = tol};
-    const auto cal = ex::calibrate_aperture(sim, box.x0, box.x1, box.y0, box.y1, cp);
+    lab::aperture_calibration_params cp{.target_permeability = target_md * lab::millidarcy, .tolerance = tol};
+    const auto cal = lab::calibrate_aperture(sim, box.x0, box.x1, box.y0, box.y1, cp);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     example_params::aperture_record rec{.material = std::string(mat.name),
                                         .target_md = target_md,
-                                        .measured_md = cal.permeability / ex::millidarcy,
+                                        .measured_md = cal.permeability / lab::millidarcy,
                                         .r_min = rmin,
                                         .side = side,
                                         .sigma_x = sx,
@@ -106,7 +107,7 @@ int main(int argc, char** argv) {
     json j = json::object();
     j["material"] = std::string(mat.name);
     j["target_md"] = target_md;
-    j["measured_md"] = cal.permeability / ex::millidarcy;
+    j["measured_md"] = cal.permeability / lab::millidarcy;
     j["relative_error"] = cal.relative_error;
     j["converged"] = cal.converged;
     j["residual_aperture_m"] = cal.law.residual_aperture;
@@ -117,7 +118,7 @@ int main(int argc, char** argv) {
     for (const auto& r : cal.runs) {
       json o = json::object();
       o["residual_aperture_m"] = r.residual_aperture;
-      o["permeability_md"] = r.permeability / ex::millidarcy;
+      o["permeability_md"] = r.permeability / lab::millidarcy;
       runs.push_back(o);
     }
     j["runs"] = runs;
@@ -137,7 +138,7 @@ int main(int argc, char** argv) {
     folder.commit_summary();  // the last file: summary.json
     std::printf("%s: k target %.4g md, measured %.4g md after %zu permeameter runs; w0 = %.4g m, F0 = %.4g N, "
                 "m_w = %.2g (%zu discs, %.1f s)\n",
-                std::string(mat.name).c_str(), target_md, cal.permeability / ex::millidarcy, cal.runs.size(),
+                std::string(mat.name).c_str(), target_md, cal.permeability / lab::millidarcy, cal.runs.size(),
                 cal.law.residual_aperture, cal.law.half_closure_force, cal.law.tension_multiplier,
                 sim.particles.size(), wall);
   } catch (...) {

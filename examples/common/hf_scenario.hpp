@@ -54,7 +54,7 @@ inline void apply_scenario_specimen(const scenario& s, experiment::hf_params& p)
 }
 
 inline experiment::hf_fracture_material fracture_material(const std::string& filling, std::optional<double> k_md) {
-  return {load_filling(filling), k_md ? *k_md * experiment::millidarcy : 0.0};
+  return {load_filling(filling), k_md ? *k_md * lab::millidarcy : 0.0};
 }
 
 inline experiment::hf_fracture_plan fracture_plan(const scenario& s) {

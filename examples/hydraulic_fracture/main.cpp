@@ -80,6 +80,7 @@ using example_json::write_json_atomic;
 
 using namespace hfdem;
 namespace ex = hfdem::experiment;
+namespace lab = hfdem::lab;
 namespace an = hfdem::analysis;
 namespace fs = std::filesystem;
 namespace ck = example_checkpoint;
@@ -592,7 +593,7 @@ int main(int argc, char** argv) {
     j["tension_multiplier"] = hf.aperture_law().base.matrix.tension_multiplier;
     j["aperture_source"] = aperture_file.empty() ? std::string("calibrated in place") : aperture_file;
     j["micro_parameters_source"] = params_file.empty() ? std::string("SPEC §2 table") : params_file;
-    if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / ex::millidarcy;
+    if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / lab::millidarcy;
     j["target_permeability_md"] = p.sample.permeability_md;
     j["fluid_bulk_modulus_Pa"] = p.fluid_bulk_modulus;
     j["injection_compliance_m3_per_Pa_m"] = p.injection_compliance;

@@ -33,6 +33,7 @@
 namespace example_nf {
 
 namespace ex = hfdem::experiment;
+namespace lab = hfdem::lab;
 namespace an = hfdem::analysis;
 using example_json::json;
 
@@ -91,7 +92,7 @@ inline std::vector<an::fracture_outcome> fracture_outcomes(const ex::hydraulic_f
   double peak = 0;
   for (double p : s.pressure) peak = std::max(peak, double(p));
   if (!(peak > 0)) peak = 1;  // no pressure at all: nothing is pressurised above 0.1 Pa
-  return an::fracture_outcomes(lines, hf.centre(), 2 * ex::mean_radius(hf.sim()), an::cracks_from_log(hf.sim().cracks),
+  return an::fracture_outcomes(lines, hf.centre(), 2 * lab::mean_radius(hf.sim()), an::cracks_from_log(hf.sim().cracks),
                                nf.history, peak);
 }
 
@@ -178,7 +179,7 @@ inline std::array<an::wing_interaction, 2> classify(const ex::hydraulic_fracture
   // the notch is part of the hole (as the experiment's own first-wellbore-crack rule): a wing
   // starts at the notch tip
   in.wellbore_radius = hf.wellbore_radius() + (std::isfinite(hf.notch_length()) ? hf.notch_length() : 0.0);
-  in.mean_diameter = 2 * ex::mean_radius(hf.sim());
+  in.mean_diameter = 2 * lab::mean_radius(hf.sim());
   in.wing_azimuth = {0.0, 3.14159265358979323846};
   in.cracks = an::cracks_from_log(hf.sim().cracks);
   for (const auto& t : nf.traces) in.fractures.push_back({{t.a.x(), t.a.y()}, {t.b.x(), t.b.y()}, t.a_is_tip, t.b_is_tip});

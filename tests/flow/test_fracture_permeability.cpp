@@ -15,15 +15,16 @@
 #include <memory>
 
 namespace ex = hfdem::experiment;
+namespace lab = hfdem::lab;
 namespace fl = hfdem::flow;
 using hfdem::vec;
 using hfdem::dim2;
 
 TEST_CASE("fracture permeability: w_h = sqrt(12 k) and the pipe aperture scales by the chain's cube root") {
-  CHECK(fl::hydraulic_aperture(200 * ex::millidarcy) == doctest::Approx(std::sqrt(12 * 200 * 9.869233e-16)).epsilon(1e-15));
-  CHECK(fl::hydraulic_aperture(200 * ex::millidarcy) == doctest::Approx(1.5390e-6).epsilon(1e-4));
+  CHECK(fl::hydraulic_aperture(200 * lab::millidarcy) == doctest::Approx(std::sqrt(12 * 200 * 9.869233e-16)).epsilon(1e-15));
+  CHECK(fl::hydraulic_aperture(200 * lab::millidarcy) == doctest::Approx(1.5390e-6).epsilon(1e-4));
   // w_h^3 / 12 = k w_h (transmissivity per unit depth, cubic law)
-  const double k = 2 * ex::millidarcy, w = fl::hydraulic_aperture(k);
+  const double k = 2 * lab::millidarcy, w = fl::hydraulic_aperture(k);
   CHECK(w * w * w / 12 == doctest::Approx(k * w).epsilon(1e-12));
   CHECK(fl::fracture_pipe_aperture(k, 0.08, 0.01) == doctest::Approx(2 * w).epsilon(1e-12));
   CHECK_THROWS_WITH_AS(fl::hydraulic_aperture(-1.0), doctest::Contains("fracture_permeability"), hfdem::invalid_parameter);
@@ -64,17 +65,17 @@ TEST_CASE("fracture permeability: the permeameter on a specimen with one fractur
                                                          hfdem::specimen::notch_joint_params(mat), 1e-9);
   REQUIRE(jr.contacts > 10);
   const double chain = fl::joint_chain_length(*sim, jr.set);
-  const double mean_r = ex::mean_radius(*sim);
+  const double mean_r = lab::mean_radius(*sim);
   const double length = (box.x1 - box.x0) - 2 * mean_r;  // between the reservoir lines (permeameter)
   CHECK(chain / length > 1.0);  // a zig-zag chain of contacts is longer than the straight line
   CHECK(chain / length < 2.5);
   for (double k_md : {0.02, 2.0, 200.0}) {
     CAPTURE(k_md);
-    const double kf = k_md * ex::millidarcy, wh = fl::hydraulic_aperture(kf);
+    const double kf = k_md * lab::millidarcy, wh = fl::hydraulic_aperture(kf);
     fl::per_joint_set<fl::constant_aperture>::params lp{.base = {.aperture = 0.02 * wh}};
     lp.fracture_aperture.assign(sim->joint_sets.size(), 0.0);
     lp.fracture_aperture[jr.set] = fl::fracture_pipe_aperture(kf, chain, length);
-    const auto r = ex::measure_fracture_permeability<fl::constant_aperture>(*sim, box.x0, box.x1, box.y0, box.y1, lp,
+    const auto r = lab::measure_fracture_permeability<fl::constant_aperture>(*sim, box.x0, box.x1, box.y0, box.y1, lp,
                                                                            jr.set, wh);
     CAPTURE(r.permeability_md);
     CHECK(r.without_fracture.permeability > 0);

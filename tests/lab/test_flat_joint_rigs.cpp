@@ -14,7 +14,7 @@
 #include <cstdint>
 
 using namespace hfdem;
-using namespace hfdem::experiment;
+using namespace hfdem::lab;
 using test::single_thread;
 using test::specimen_of;
 

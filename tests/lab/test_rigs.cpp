@@ -18,7 +18,7 @@
 #include <vector>
 
 using namespace hfdem;
-using namespace hfdem::experiment;
+using namespace hfdem::lab;
 using test::single_thread;
 using test::specimen_of;
 

@@ -23,6 +23,7 @@
 
 using namespace hfdem;
 using namespace hfdem::experiment;
+using namespace hfdem::lab;
 using namespace example_params;
 
 namespace {

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-namespace hfdem::experiment {
+namespace hfdem::lab {
 
 /// Settings of a Brazilian test.
 struct brazilian_params {
@@ -230,4 +230,4 @@ brazilian_result run_brazilian(simulation<M>& sim, const specimen::rectangle_ves
   return out;
 }
 
-}  // namespace hfdem::experiment
+}  // namespace hfdem::lab

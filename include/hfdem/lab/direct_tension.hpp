@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace hfdem::experiment {
+namespace hfdem::lab {
 
 /// Settings of a direct tension test.
 struct direct_tension_params {
@@ -182,4 +182,4 @@ direct_tension_result run_direct_tension(simulation<M>& sim, const specimen::rec
   return out;
 }
 
-}  // namespace hfdem::experiment
+}  // namespace hfdem::lab

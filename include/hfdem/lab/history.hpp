@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace hfdem::experiment {
+namespace hfdem::lab {
 
 /// One recorded state of a test.
 struct test_sample {
@@ -228,4 +228,4 @@ inline test_history get_history(const io::archive_reader& r, const std::string& 
   return h;
 }
 
-}  // namespace hfdem::experiment
+}  // namespace hfdem::lab

@@ -152,7 +152,7 @@ lap_shear_specimen build_lap_shear(simulation<M>& sim, const lap_shear_params& p
   const auto v = specimen::generate(sim, plate, gp, s.genesis);
   const auto box = specimen::box_of(sim, v);
   specimen::freeze_vessel(sim, v);
-  for (std::size_t side : {R::bottom, R::right, R::top, R::left}) experiment::park_wall(sim, v, side, box.height());
+  for (std::size_t side : {R::bottom, R::right, R::top, R::left}) park_wall(sim, v, side, box.height());
 
   // Carve: the bottom plate is below the interface and left of the overlap's right end, the
   // top plate above it and right of the overlap's left end (disc centres decide).
@@ -183,7 +183,7 @@ lap_shear_specimen build_lap_shear(simulation<M>& sim, const lap_shear_params& p
     const auto [i, j] = sim.joints.pair[c];
     s.joint_area += double(simulation<M>::joint_law::area(sim.joint_sets[s.joint_set], sim.pair_kinematics(i, j, 0)));
   }
-  s.release = experiment::relax(sim, v, gp, p.release_cycles);
+  s.release = relax(sim, v, gp, p.release_cycles);
   s.overlap_area = p.overlap_length * double(sim.particles.thickness);
 
   // Grips: the outer grip_length of each plate (disc surfaces reaching into the band).
@@ -325,7 +325,7 @@ lap_shear_result run_lap_shear(simulation<M>& sim, const lap_shear_specimen& s, 
   out.reason = lap_shear_stop::step_cap;
   while (k < p.max_steps) {
     const double dt = double(sim.dt > 0 ? sim.dt : 1);
-    const double vel = 0.5 * out.speed * experiment::ramp_factor(k, p.ramp_steps) / dt;  // each grip half
+    const double vel = 0.5 * out.speed * ramp_factor(k, p.ramp_steps) / dt;  // each grip half
     for (auto i : s.grip_right) sim.particles.velocity[i] = vec_t(vel, 0);
     for (auto i : s.grip_left) sim.particles.velocity[i] = vec_t(-vel, 0);
     sim.step();

@@ -28,7 +28,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace hfdem::experiment {
+namespace hfdem::lab {
 
 /// 1 millidarcy [m^2] (SPEC.md units).
 inline constexpr double millidarcy = 9.869233e-16;
@@ -244,4 +244,4 @@ aperture_calibration calibrate_aperture(const Sim& sim, double x0, double x1, do
   return out;
 }
 
-}  // namespace hfdem::experiment
+}  // namespace hfdem::lab

@@ -16,7 +16,7 @@
 #include <cstddef>
 #include <limits>
 
-namespace hfdem::experiment {
+namespace hfdem::lab {
 
 /// \brief Stops the servo of a vessel wall and moves the wall `distance` [m] away from the
 /// specimen (against its inward direction) so no disc can touch it again.
@@ -103,4 +103,4 @@ std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double lengt
   return run_loading(sim, p, out, length, drive, sample, 0, [](std::uint64_t) {});
 }
 
-}  // namespace hfdem::experiment
+}  // namespace hfdem::lab

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace hfdem::experiment {
+namespace hfdem::lab {
 
 /// Settings of a UCS / biaxial test. Stresses [Pa] compression +.
 struct uniaxial_params {
@@ -279,4 +279,4 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
   return out;
 }
 
-}  // namespace hfdem::experiment
+}  // namespace hfdem::lab

@@ -62,27 +62,27 @@ struct calibration_params {
   /// loading with equilibrium holds).
   /// Quasi-static: halving it moves the mean UCS of 3 seeds by -0.9 % (SPEC size), -0.7 % (half
   /// size) and -1.0 % (quarter size, tests/model); docs/calibration.md "Quasi-static loading".
-  /// The peak-strain scaling of the UCS (loading_params::cycles_to_peak, expected peaks from
+  /// The peak-strain scaling of the UCS (lab::loading_params::cycles_to_peak, expected peaks from
   /// `expected`) is off by default, so the UCS keeps the rate its quasi-static check passed at;
   /// the biaxial tests scale (biaxial_cycles_to_peak). max_rate_factor 6 caps the biaxial factor.
-  loading_params loading{
+  lab::loading_params loading{
       .strain_rate = 1e-7, .ramp_steps = 500, .elastic_speedup = 2.0, .cycles_to_peak = 0, .max_rate_factor = 6};
   /// UCS: stop at 0.9 x peak (E and nu come from the pre-peak branch, UCS is the peak; no
   /// continuous-loading UCS rose above its peak after this drop, docs/calibration.md).
-  stop_params ucs_stop{.post_peak_fraction = 0.9};
+  lab::stop_params ucs_stop{.post_peak_fraction = 0.9};
   /// Biaxial: only the peak is needed. Stop once sigma_1 - sigma_3 fell to 0.9 x its peak or the
   /// strain passed 1.25 x the peak strain. The deepest dip a biaxial curve recovered from (a
   /// later, higher peak) was 6.9 % (3 seeds x 4 confinements, half size); with 0.9 instead of
   /// 0.8 all 12 peaks are bit-identical and the loading takes 6 % fewer cycles
   /// (docs/calibration.md "Quasi-static loading", docs/performance.md "Calibration").
-  stop_params biaxial_stop{.post_peak_fraction = 0.9, .post_peak_strain = 0.25};
+  lab::stop_params biaxial_stop{.post_peak_fraction = 0.9, .post_peak_strain = 0.25};
   /// Biaxial platen rate [strain per cycle] >= 0; 0: loading.strain_rate (the other loading
   /// settings are those of `loading`). 2e-7: quasi-static by the criterion at the SPEC
   /// size (mortar, 5 seeds: halving it to 1e-7 moves the mean peaks at 10/15/20/25 MPa by
   /// -0.7 / -2.3 / -1.9 / -0.2 %, c by -0.4 %, phi by -0.3 deg; docs/calibration.md) and 46 % fewer
   /// biaxial cycles, the bulk of the suite.
   double biaxial_rate = 2e-7;
-  /// Peak-strain scaling of the biaxial tests [cycles] >= 0 (loading_params::cycles_to_peak):
+  /// Peak-strain scaling of the biaxial tests [cycles] >= 0 (lab::loading_params::cycles_to_peak):
   /// after the first crack the platens load at biaxial_rate x (expected peak strain / (N x
   /// biaxial_rate)), clamped to [1, loading.max_rate_factor]; 0: loading.cycles_to_peak (off by
   /// default). 15 000 (docs/calibration.md "Biaxial peak-strain scaling"): the
@@ -91,17 +91,17 @@ struct calibration_params {
   /// accepted sandstone 1 fit (SPEC size, 5 seeds): confined peaks +5 ... +8 %, c +3.9 %, phi
   /// +1.1 deg against the plain 2e-7; five-test suite 476 s instead of over 20 minutes.
   double biaxial_cycles_to_peak = 15000;
-  /// Strength the rate planning expects (loading_params::cycles_to_peak; never a result): UCS
+  /// Strength the rate planning expects (lab::loading_params::cycles_to_peak; never a result): UCS
   /// [Pa], cohesion [Pa], friction angle [deg]; NaN: the material's real-rock targets.
   struct expected_strength {
     double ucs = std::numeric_limits<double>::quiet_NaN();
     double cohesion = std::numeric_limits<double>::quiet_NaN();
     double friction_angle = std::numeric_limits<double>::quiet_NaN();
   } expected{};
-  stop_params tension_stop{};
-  stop_params brazilian_stop = brazilian_params{}.stop;  ///< the split (brazilian_test.hpp)
-  double brazilian_platen_friction = brazilian_params{}.platen_friction;  ///< [-] (brazilian_params::platen_friction)
-  double brazilian_loading_angle = brazilian_params{}.loading_angle;  ///< flats, 2a [deg] (brazilian_params::loading_angle)
+  lab::stop_params tension_stop{};
+  lab::stop_params brazilian_stop = lab::brazilian_params{}.stop;  ///< the split (brazilian_test.hpp)
+  double brazilian_platen_friction = lab::brazilian_params{}.platen_friction;  ///< [-] (lab::brazilian_params::platen_friction)
+  double brazilian_loading_angle = lab::brazilian_params{}.loading_angle;  ///< flats, 2a [deg] (lab::brazilian_params::loading_angle)
   analysis::elastic_fit_params fit{};  ///< E/nu window 20-60 % of the UCS peak; plane convention
   unsigned threads = 2;                ///< worker threads [-], >= 1
 
@@ -147,18 +147,18 @@ struct calibration_params {
     return envelope ? 2 * c * t + sigma3 * (t * t - 1) : 0.0;
   }
   /// The loading of the biaxial tests: `loading` with biaxial_rate if that is set.
-  loading_params biaxial_loading() const {
-    loading_params l = loading;
+  lab::loading_params biaxial_loading() const {
+    lab::loading_params l = loading;
     if (biaxial_rate > 0) l.strain_rate = biaxial_rate;
     if (biaxial_cycles_to_peak > 0) l.cycles_to_peak = biaxial_cycles_to_peak;
     return l;
   }
   /// The suite's UCS test of material m (the caller sets `equilibrium`).
-  uniaxial_params ucs_test(const specimen::material& m) const {
+  lab::uniaxial_params ucs_test(const specimen::material& m) const {
     return {.confinement = 0, .loading = loading, .stop = ucs_stop, .expected_peak_deviator = expected_peak_deviator(m, 0)};
   }
   /// The suite's biaxial test at confinements[k] of material m (the caller sets `equilibrium`).
-  uniaxial_params biaxial_test(const specimen::material& m, std::size_t k) const {
+  lab::uniaxial_params biaxial_test(const specimen::material& m, std::size_t k) const {
     return {.confinement = confinements.at(k), .loading = biaxial_loading(), .stop = biaxial_stop,
             .expected_peak_deviator = expected_peak_deviator(m, confinements.at(k))};
   }
@@ -168,10 +168,10 @@ struct calibration_params {
 struct seed_run {
   std::uint64_t seed = 0;
   specimen::genesis_report genesis{};
-  std::optional<direct_tension_result> tension;
-  std::optional<uniaxial_result> ucs;
-  std::vector<uniaxial_result> biaxial;  ///< in the order of calibration_params::confinements
-  std::optional<brazilian_result> brazilian;
+  std::optional<lab::direct_tension_result> tension;
+  std::optional<lab::uniaxial_result> ucs;
+  std::vector<lab::uniaxial_result> biaxial;  ///< in the order of calibration_params::confinements
+  std::optional<lab::brazilian_result> brazilian;
   // Macro-properties of this seed (NaN where the test was not run or the fit failed).
   double young = std::numeric_limits<double>::quiet_NaN();      ///< E [Pa] (chosen convention)
   double poisson = std::numeric_limits<double>::quiet_NaN();    ///< nu [-]
@@ -369,10 +369,10 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
     const job_t& jb = jobs[j];
     const seed_run& r = out.seeds[jb.seed];
     switch (jb.k) {
-      case ucs: put_result(w, job_name(j), *r.ucs); break;
-      case biaxial: put_result(w, job_name(j), r.biaxial[jb.conf]); break;
-      case brazilian: put_result(w, job_name(j), *r.brazilian); break;
-      case tension: put_result(w, job_name(j), *r.tension); break;
+      case ucs: lab::put_result(w, job_name(j), *r.ucs); break;
+      case biaxial: lab::put_result(w, job_name(j), r.biaxial[jb.conf]); break;
+      case brazilian: lab::put_result(w, job_name(j), *r.brazilian); break;
+      case tension: lab::put_result(w, job_name(j), *r.tension); break;
     }
   };
   // the suite file: which specimens and jobs are done, the finished jobs' results (under mx)
@@ -400,10 +400,10 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
       const job_t& jb = jobs[j];
       seed_run& sr = out.seeds[jb.seed];
       switch (jb.k) {
-        case ucs: get_result(r, job_name(j), sr.ucs.emplace()); break;
-        case biaxial: get_result(r, job_name(j), sr.biaxial[jb.conf]); break;
-        case brazilian: get_result(r, job_name(j), sr.brazilian.emplace()); break;
-        case tension: get_result(r, job_name(j), sr.tension.emplace()); break;
+        case ucs: lab::get_result(r, job_name(j), sr.ucs.emplace()); break;
+        case biaxial: lab::get_result(r, job_name(j), sr.biaxial[jb.conf]); break;
+        case brazilian: lab::get_result(r, job_name(j), sr.brazilian.emplace()); break;
+        case tension: lab::get_result(r, job_name(j), sr.tension.emplace()); break;
       }
       ++done;
     }
@@ -488,11 +488,11 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
       return s;
     };
     simulation<M> sim = start();
-    loading_checkpoint lc;
+    lab::loading_checkpoint lc;
     lc.resume = saved ? &*saved : nullptr;
     std::uint64_t next = ck.every;
     if (ckpt && (ck.every > 0 || ck.after_sample))
-      lc.at_sample = [&](std::uint64_t cycles, const loading_checkpoint::state_writer& state) {
+      lc.at_sample = [&](std::uint64_t cycles, const lab::loading_checkpoint::state_writer& state) {
         if (ck.every > 0 && cycles >= next) {
           next = (cycles / ck.every + 1) * ck.every;
           io::save_checkpoint(job_file(j), sim, [&](io::archive_writer& w) {
@@ -505,26 +505,26 @@ calibration_result run_calibration(const specimen::material& mat, const calibrat
       };
     switch (jb.k) {
       case ucs: {
-        uniaxial_params u = p.ucs_test(mat);
+        lab::uniaxial_params u = p.ucs_test(mat);
         u.equilibrium = g;
-        r.ucs = run_uniaxial(sim, v, u, lc);
+        r.ucs = lab::run_uniaxial(sim, v, u, lc);
         break;
       }
       case biaxial: {
-        uniaxial_params u = p.biaxial_test(mat, jb.conf);
+        lab::uniaxial_params u = p.biaxial_test(mat, jb.conf);
         u.equilibrium = g;
-        r.biaxial[jb.conf] = run_uniaxial(sim, v, u, lc);
+        r.biaxial[jb.conf] = lab::run_uniaxial(sim, v, u, lc);
         break;
       }
       case brazilian:
-        r.brazilian = run_brazilian(sim, v,
+        r.brazilian = lab::run_brazilian(sim, v,
                                     {.loading_angle = p.brazilian_loading_angle,
                                      .platen_friction = p.brazilian_platen_friction,
                                      .loading = p.loading, .stop = p.brazilian_stop, .equilibrium = g},
                                     lc);
         break;
       case tension:
-        r.tension = run_direct_tension(sim, v, {.loading = p.loading, .stop = p.tension_stop, .equilibrium = g}, lc);
+        r.tension = lab::run_direct_tension(sim, v, {.loading = p.loading, .stop = p.tension_stop, .equilibrium = g}, lc);
         break;
     }
     report(jb.seed, std::chrono::duration<double>(clock::now() - t0).count(), what, &job_done[j]);

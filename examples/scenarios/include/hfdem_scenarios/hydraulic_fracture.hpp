@@ -105,9 +105,9 @@ class hydraulic_fracture {
     if (p_.aperture) {
       law_.base.matrix = *p_.aperture;
     } else {
-      aperture_calibration_params cp{.target_permeability = p_.sample.permeability_md * millidarcy,
+      lab::aperture_calibration_params cp{.target_permeability = p_.sample.permeability_md * lab::millidarcy,
                                      .tension_multiplier = p_.tension_multiplier};
-      calibration_ = calibrate_aperture(sim_, box.x0, box.x1, box.y0, box.y1, cp);
+      calibration_ = lab::calibrate_aperture(sim_, box.x0, box.x1, box.y0, box.y1, cp);
       law_.base.matrix = calibration_->law;
     }
     law_.base.fracture = law_.base.matrix;
@@ -115,7 +115,7 @@ class hydraulic_fracture {
     // wellbore and notch (SPEC.md §4)
     r_w_ = 0.5 * p_.sample.wellbore_diameter;
     well_rep_ = specimen::carve_wellbore(sim_, {.x = centre_.x, .y = centre_.y, .radius = r_w_});
-    const double rbar = mean_radius(sim_);
+    const double rbar = lab::mean_radius(sim_);
     r_max_ = 0;
     for (std::size_t i = 0; i < sim_.particles.size(); ++i) r_max_ = std::max(r_max_, double(sim_.particles.radius[i]));
     if (p_.sample.notch != notch_direction::none || p_.notch_angle_deg) {
@@ -356,7 +356,7 @@ class hydraulic_fracture {
   const specimen::material& material() const { return *mat_; }
   const specimen::rectangle_vessel& vessel() const { return vessel_; }
   const hf_specimen_report& specimen_report() const { return spec_rep_; }
-  const std::optional<aperture_calibration>& calibration() const { return calibration_; }
+  const std::optional<lab::aperture_calibration>& calibration() const { return calibration_; }
   const law::params& aperture_law() const { return law_; }
   const specimen::wellbore_report& wellbore_report() const { return well_rep_; }
   const specimen::joint_report& notch_report() const { return notch_rep_; }
@@ -504,7 +504,7 @@ class hydraulic_fracture {
     if (r.get_scalar<std::uint8_t>("hf.calibrated") != 0) {
       const auto cv = r.get<double>("hf.calibration");
       if (cv.size() != 3) refuse(r, "bad 'hf.calibration'");
-      calibration_ = aperture_calibration{};  // the calibration runs themselves are not kept
+      calibration_ = lab::aperture_calibration{};  // the calibration runs themselves are not kept
       calibration_->permeability = cv[0];
       calibration_->relative_error = cv[1];
       calibration_->converged = cv[2] != 0;
@@ -629,7 +629,7 @@ class hydraulic_fracture {
   hf_simulation sim_;
   specimen::rectangle_vessel vessel_{};
   hf_specimen_report spec_rep_{};
-  std::optional<aperture_calibration> calibration_{};
+  std::optional<lab::aperture_calibration> calibration_{};
   law::params law_{};
   specimen::wellbore_report well_rep_{};
   specimen::joint_report notch_rep_{};
