@@ -65,13 +65,13 @@ inline specimen::genesis_params hf_genesis_params(double side, double r_min, std
 }
 
 /// \brief Generates and confines the sample's specimen in an empty simulation (file comment).
-template <class Progress>
-specimen::rectangle_vessel build_hf_specimen(hf_simulation& sim, const specimen::material& mat,
+template <class M, class Progress>
+specimen::rectangle_vessel build_hf_specimen(simulation<M>& sim, const specimen::material& mat,
                                              const specimen::genesis_params& g, double sigma_H, double sigma_h,
                                              hf_specimen_report& rep, Progress&& progress) {
   require_non_negative("sigma_H", sigma_H);
   require_non_negative("sigma_h", sigma_h);
-  auto v = specimen::generate(sim, mat, g, rep.genesis, [&](std::string_view, const hf_simulation& s) { progress(s); });
+  auto v = specimen::generate(sim, mat, g, rep.genesis, [&](std::string_view, const simulation<M>& s) { progress(s); });
   rep.sigma_x = std::max(sigma_H, hf_min_confinement);
   rep.sigma_y = std::max(sigma_h, hf_min_confinement);
   rep.confinement = specimen::install_confinement(sim, v, rep.sigma_x, rep.sigma_y, g, progress);

@@ -38,6 +38,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -77,18 +78,40 @@ struct hf_record {
   std::array<double, 2> front{0, 0};  ///< fluid-front distance of each wing [m]
 };
 
+/// The policies of the experiment, one slot each; an example swaps one by deriving from this
+/// struct and naming only that slot (examples/compose_experiment/main.cpp).
+struct hf_policies {
+  using model = hf_model;  ///< mechanics: simulation<model> (model/policies.hpp slots)
+  /// Pipe aperture law of the matrix and the notch; its params must be residual_closure's (the
+  /// permeability calibration and hf_params::aperture set them).
+  using matrix_law = flow::residual_closure;
+  using solver = flow::implicit_solver<double>;  ///< pore-pressure solver (floor_added, set_extra_compliance)
+  /// The hydro-mechanical step on the coupling (flow/staggered_scheme.hpp).
+  template <class Sim, class Coupling>
+  using scheme = flow::staggered_scheme<Sim, Coupling>;
+};
+
 /// The experiment: build(), then inject(observer). The simulation and the coupling stay
 /// inside (the coupling must not move: it points the crack clock at its fluid clock).
-class hydraulic_fracture {
+template <class Policies = hf_policies>
+class basic_hydraulic_fracture {
  public:
-  /// Matrix and notch pipes: residual_closure; natural-fracture pipes: their w_f (install_joints).
-  using law = flow::per_joint_set<flow::per_class<flow::residual_closure, flow::residual_closure>>;
-  using coupling = flow::coupled_flow<hf_simulation, law, flow::implicit_solver<double>>;
-  using scheme_type = flow::staggered_scheme<hf_simulation, coupling>;
+  using policies = Policies;
+  using simulation_type = simulation<typename Policies::model>;
+  /// Matrix and notch pipes: matrix_law; natural-fracture pipes: their w_f (install_joints).
+  using law = flow::per_joint_set<flow::per_class<typename Policies::matrix_law, typename Policies::matrix_law>>;
+  using coupling = flow::coupled_flow<simulation_type, law, typename Policies::solver>;
+  using scheme_type = typename Policies::template scheme<simulation_type, coupling>;
+  static_assert(std::is_same_v<typename Policies::matrix_law::params, flow::residual_closure::params>,
+                "hydraulic_fracture: Policies::matrix_law must take residual_closure's params");
 
-  explicit hydraulic_fracture(const hf_params& p) : p_(p) { p_.validate(); }
-  hydraulic_fracture(const hydraulic_fracture&) = delete;
-  hydraulic_fracture& operator=(const hydraulic_fracture&) = delete;
+  explicit basic_hydraulic_fracture(const hf_params& p) : p_(p) {
+    p_.validate();
+    if (!std::is_same_v<typename Policies::model, hf_model> && p_.install_joints)
+      throw_invalid("install_joints (natural fractures)", 1, "unset: the installer is written for hf_model");
+  }
+  basic_hydraulic_fracture(const basic_hydraulic_fracture&) = delete;
+  basic_hydraulic_fracture& operator=(const basic_hydraulic_fracture&) = delete;
 
   /// \brief Genesis, confinement, aperture calibration, wellbore, notch, equilibrium, pore
   /// network. progress(sim) is called at the genesis' equilibrium checks.
@@ -131,9 +154,11 @@ class hydraulic_fracture {
       for (double a : p_.extra_notch_angles_deg)   // further notch lines (SPEC R3b notch pairs)
         notch_rep_.contacts += install(a).contacts;
     }
-    if (p_.install_joints) {  // natural fractures (hf_params::install_joints)
-      law_.fracture_aperture = p_.install_joints(sim_, hf_site{centre_.x, centre_.y, r_w_, p_.sample.side, rmin, rbar, p_.sample.height});
-      law_.validate();
+    if constexpr (std::is_same_v<typename Policies::model, hf_model>) {
+      if (p_.install_joints) {  // natural fractures (hf_params::install_joints)
+        law_.fracture_aperture = p_.install_joints(sim_, hf_site{centre_.x, centre_.y, r_w_, p_.sample.side, rmin, rbar, p_.sample.height});
+        law_.validate();
+      }
     }
     settle_ = specimen::equilibrate(sim_, vessel_, g_, p_.settle_cycles, g_.stress_tolerance, [](const auto&) {});
     sim_.cracks.clear();  // cracks of the confinement / carving are not part of the injection record
@@ -171,7 +196,7 @@ class hydraulic_fracture {
   /// it (docs/hydraulic_fracture.md "Stop rule"; or a cap); observer(*this, record) is called after every flow step.
   template <class Observer>
   void inject(Observer&& observer) {
-    inject(observer, [](const hydraulic_fracture&) { return false; });
+    inject(observer, [](const basic_hydraulic_fracture&) { return false; });
   }
   /// \brief The same, asking pause(*this) after every flow step that does not end the run
   /// (the state is then a clean loop boundary: save_checkpoint() there restarts exactly);
@@ -348,8 +373,8 @@ class hydraulic_fracture {
 
   // ---- access ---------------------------------------------------------------------------
   const hf_params& params() const { return p_; }
-  hf_simulation& sim() { return sim_; }
-  const hf_simulation& sim() const { return sim_; }
+  simulation_type& sim() { return sim_; }
+  const simulation_type& sim() const { return sim_; }
   coupling& flow() { return *flow_; }
   const coupling& flow() const { return *flow_; }
   const std::vector<hf_record>& records() const { return records_; }
@@ -626,7 +651,7 @@ class hydraulic_fracture {
   hf_params p_;
   const specimen::material* mat_ = nullptr;
   specimen::genesis_params g_{};
-  hf_simulation sim_;
+  simulation_type sim_;
   specimen::rectangle_vessel vessel_{};
   hf_specimen_report spec_rep_{};
   std::optional<lab::aperture_calibration> calibration_{};
@@ -648,5 +673,8 @@ class hydraulic_fracture {
   injection_cursor cursor_{};
   bool built_ = false;
 };
+
+/// The experiment with the default policies (hf_policies).
+using hydraulic_fracture = basic_hydraulic_fracture<>;
 
 }  // namespace hfdem::experiment
