@@ -18,7 +18,7 @@
 //             [--objective-power p] [--brazilian-weight w]
 //   either form: [--contact parallel_bond|flat_joint] [--fj-nr N]
 //
-// --fit (issue 5 item 5, experiment/calibration_fit.hpp): searches the micro-parameters (emod
+// --fit (issue 5 item 5, hfdem_scenarios/calibration_fit.hpp): searches the micro-parameters (emod
 // with pb_emod tied, kratio with pb_kratio tied, pb_coh, pb_fa, fric; pb_ten when a tensile
 // target is given or with --free-pb-ten) on small evaluations (--search-seeds seeds, UCS + biaxial at 10 and 25 MPa)
 // until E, nu, UCS, cohesion, friction angle (and tensile strength if targeted) are within
@@ -46,7 +46,7 @@
 // --checkpoint-every N: DIR/checkpoint.hfdem lists the generated specimens (each kept in
 // checkpoint.hfdem.seed<k>) and the finished tests with their results; a running test saves
 // its simulation and loading state to checkpoint.hfdem.job<j> every N loading cycles
-// (experiment/calibration.hpp calibration_checkpointing). --restart FILE (same options; the
+// (hfdem_scenarios/calibration.hpp calibration_checkpointing). --restart FILE (same options; the
 // thread count may differ) skips the finished tests, continues the running ones from their
 // last checkpoint and runs the rest: summary.json (but wall_time_s) and every CSV equal those
 // of an uninterrupted run. --stop-after-cycles N ends the process at once (exit status 5, as
@@ -268,7 +268,7 @@ int main(int argc, char** argv) {
   app.add_option("--brazilian-platen-friction", platen_friction, "Brazilian platens' friction coefficient (default 0.5)");
   app.add_option("--threads", threads, "worker threads (seeds and tests in parallel)")->transform(example_cli::whole(1, 1024));
   app.add_flag("--plane-strain", plane_strain, "report E and nu under plane strain (default: plane stress)");
-  auto* fit_flag = app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (experiment/calibration_fit.hpp)");
+  auto* fit_flag = app.add_flag("--fit", fit, "automatic calibration of the micro-parameters (hfdem_scenarios/calibration_fit.hpp)");
   app.add_option("--max-evaluations", max_evaluations, "--fit: search evaluations before the confirmation (default 30)")
       ->transform(example_cli::whole(1, 1000000));
   app.add_option("--time-budget", time_budget, "--fit: wall seconds for the whole fit (default 3300)");
@@ -461,7 +461,7 @@ int main(int argc, char** argv) {
       mat = fitted->fitted;
       p = fitted->confirm_settings;  // as fit_material ran it (tests, rate factors below)
       std::ostringstream note;
-      note << "fitted by calibrate --fit (experiment/calibration_fit.hpp) to the targets of " << targets.material
+      note << "fitted by calibrate --fit (hfdem_scenarios/calibration_fit.hpp) to the targets of " << targets.material
            << "; confirmed on " << p.seeds.size() << " seeds, size factor " << p.size_factor << ", rate "
            << p.loading.strain_rate << " (biaxial " << p.biaxial_loading().strain_rate << ") per cycle: " << (fitted->accepted ? "accepted" : "NOT accepted") << "\n"
            << "confirmed E " << res.young.mean / 1e9 << " GPa, nu " << res.poisson.mean << ", UCS " << res.ucs.mean / 1e6

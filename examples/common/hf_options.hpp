@@ -2,7 +2,7 @@
 /// \file The command-line options that every hydraulic-fracturing example
 /// (examples/hydraulic_fracture, examples/hf_isotropic) shares, declared once: the coupling
 /// switches (relaxation, |dV|/V cap, cavitation void, drained split), the stop rule (post-reach
-/// time, plateau rule; experiment/hydraulic_fracture.hpp "Stop"), the packing seed and the
+/// time, plateau rule; hfdem_scenarios/hydraulic_fracture.hpp "Stop"), the packing seed and the
 /// resolution, the pressure-force form and the model preset (`--model study`: the study's own
 /// model, see apply_model_preset). add_hf_options() puts them on a CLI::App, apply_hf_options() writes the parsed
 /// values into hf_params (after the sample geometry is set: R_min follows the side).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file The examples' parameter files, TOML read and written with toml++ (application code:
-/// the library's experiment/parameter_file.hpp holds the fields and targets these files carry,
+/// the scenarios' hfdem_scenarios/parameter_file.hpp holds the fields and targets these files carry,
 /// with no file format). Every defect is an invalid_parameter naming the file, the line, the
 /// key, the value and what was expected: a TOML syntax error (toml++'s description and source
 /// position, with the key of that line), a key given twice, a missing required key, a string

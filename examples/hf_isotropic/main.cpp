@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // hf_isotropic (SPEC.md §4, R3b): breakdown pressure of a mortar specimen (15 cm, 1 cm wellbore)
-// under isotropic stress, one run per (stress, notch set) with experiment/hydraulic_fracture.hpp,
+// under isotropic stress, one run per (stress, notch set) with hfdem_scenarios/hydraulic_fracture.hpp,
 // and the least-squares line P_b = a + b sigma; the intercept a is the hydraulic-fracturing
 // tensile strength.
 //

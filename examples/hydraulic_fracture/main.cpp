@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // hydraulic_fracture (SPEC.md §4, R3; issue 6 item 5): one SPEC sample, from genesis to the
-// fracture reaching the boundary (experiment/hydraulic_fracture.hpp), and its measurements
+// fracture reaching the boundary (hfdem_scenarios/hydraulic_fracture.hpp), and its measurements
 // (analysis/pressure_events.hpp, analysis/fracture_metrics.hpp, analysis/breakdown_criteria.hpp).
 //
 //   build/examples/hydraulic_fracture --sample mortar --out DIR [--resolution coarse|spec]
@@ -13,7 +13,7 @@
 //       --volume-cap, --no-cavitation-void, --drained-split, --pressure-force exact|thesis,
 //       --notch-length mm, --model default|study: common/hf_options.hpp)
 //       [--no-specimen-tension] [--specimen-tensile-strength Pa] (the direct-tension twin for
-//       the *_specimen criteria keys, experiment/hf_tension_twin.hpp)
+//       the *_specimen criteria keys, hfdem_scenarios/hf_tension_twin.hpp)
 //
 // The run ends once the wellbore pressure has stabilised after the fracture reached a side
 // (docs/hydraulic_fracture.md, "Stop rule"); summary.json's stop_reason says why it ended, and the
@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
     if (!aperture_file.empty()) p.aperture = example_params::read_aperture(aperture_file);
     if (!params_file.empty()) p.micro = example_params::material_from(example_params::read_parameter_file(params_file, "--params"));
     example_hf::apply_model_preset(shared, p);  // --model study refuses contradicting settings
-    // natural fractures of the scenario (experiment/hf_natural_fractures.hpp): fillings by name,
+    // natural fractures of the scenario (hfdem_scenarios/hf_natural_fractures.hpp): fillings by name,
     // geometry checked here, before anything is built or written
     const ex::hf_fracture_plan plan = scen ? hfdem::examples::fracture_plan(*scen) : ex::hf_fracture_plan{};
     if (!plan.empty()) {

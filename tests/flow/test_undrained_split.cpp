@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The undrained split of experiment/hydraulic_fracture.hpp on a synthetic scalar staggered
+// The undrained split of hfdem_scenarios/hydraulic_fracture.hpp on a synthetic scalar staggered
 // scheme: one closed pore (volume V = V0 + A x) whose wall is a damped piston on a spring k_m,
 // filled at rate Q; per flow step quasi-static mechanical sub-steps, then one backward-Euler
 // pressure update, then P_r += omega (P - P_r). With the fluid-over-mechanical stiffness ratio

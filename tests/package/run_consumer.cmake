@@ -10,6 +10,11 @@ endfunction()
 run(${CMAKE_COMMAND} -S ${HFDEM_SRC} -B ${WORK}/hfdem-build -DHFDEM_BUILD_TESTS=OFF
     -DHFDEM_BUILD_EXAMPLES=OFF -DHFDEM_BUILD_BENCH=OFF)
 run(${CMAKE_COMMAND} --install ${WORK}/hfdem-build --prefix ${WORK}/prefix)
+# The scenario drivers (examples/scenarios) are application code: never installed.
+file(GLOB_RECURSE _scenario_headers ${WORK}/prefix/include/hfdem_scenarios/* ${WORK}/prefix/include/hfdem/experiment/*)
+if(_scenario_headers)
+  message(FATAL_ERROR "scenario headers installed: ${_scenario_headers}")
+endif()
 run(${CMAKE_COMMAND} -S ${CONSUMER} -B ${WORK}/consumer-build -DCMAKE_PREFIX_PATH=${WORK}/prefix
     -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK}/consumer-build)

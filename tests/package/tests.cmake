@@ -1,5 +1,5 @@
-# Install hfdem into a scratch prefix and build a three-line consumer project against it
-# with find_package(hfdem) (issue 2 item 2).
+# Install hfdem into a scratch prefix (no scenario headers in it) and build a consumer project
+# against it with find_package(hfdem): a two-disc program and every installed header in one unit.
 add_test(NAME "package: find_package(hfdem) consumer builds and runs"
   COMMAND ${CMAKE_COMMAND}
     -DHFDEM_SRC=${PROJECT_SOURCE_DIR}

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Automatic calibration driver (experiment/calibration_fit.hpp) on a synthetic surrogate whose
+// Automatic calibration driver (hfdem_scenarios/calibration_fit.hpp) on a synthetic surrogate whose
 // macro-properties are known smooth functions of the micro-parameters, with sensitivities that
 // differ from the driver's prior: it must reach targets made by the surrogate from hidden
 // micro-parameters within tolerance in a bounded number of evaluations; a bias of the

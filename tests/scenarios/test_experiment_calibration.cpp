@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The calibration suite on the laboratory-test rigs (experiment/calibration.hpp; the rigs
+// The calibration suite on the laboratory-test rigs (hfdem_scenarios/calibration.hpp; the rigs
 // themselves are tested in tests/lab/test_rigs.cpp): the quasi-static check (halving the
 // suite's platen rate changes the mean UCS by < 3 %), the suite's rate planning, and bad inputs
 // (params, target files, material files).

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The hydraulic-fracturing experiment (experiment/hydraulic_fracture.hpp) on small, coarse
+// The hydraulic-fracturing experiment (hfdem_scenarios/hydraulic_fracture.hpp) on small, coarse
 // specimens: event order, mass balance of the wellbore, fracture direction against sigma_H,
 // a breakdown regression value, and the bad scenarios.
 #include <doctest/doctest.h>

@@ -18,7 +18,7 @@
 ///
 /// - `pressure`: P_w > pressure_factor P_ref (default 20). Unconfined, P_ref is T alone, and a
 ///   DEM specimen's breakdown lies well above its macroscopic T (the 3 cm unstressed mortar of
-///   tests/flow/test_hf_breakdown_model.cpp breaks down at 20.1 MPa = 5.7 P_ref); 20 leaves a
+///   tests/scenarios/test_hf_breakdown_model.cpp breaks down at 20.1 MPa = 5.7 P_ref); 20 leaves a
 ///   factor 3.5 over that and catches pressures no rock holds.
 /// - `pressure rise` (off by default, pressure_rise_fraction = 0): P_w rises by more than
 ///   pressure_rise_fraction P_ref in one flow step. The staggered coupling is quasi-static

@@ -281,7 +281,7 @@ class coupled_flow {
   void invalidate_geometry() { geometry_valid_ = false; }
   /// Recomputes only the domain volumes from the current disc positions (MODEL.md §8.2): no
   /// re-identification, no conductances, the flow state untouched (e.g. between mechanical
-  /// sub-steps, experiment/hydraulic_fracture.hpp's undrained split); flow_step() still prepares
+  /// sub-steps, hfdem_scenarios/hydraulic_fracture.hpp's undrained split); flow_step() still prepares
   /// everything itself.
   void update_volumes() {
     check_particles();

@@ -37,11 +37,11 @@
 /// creates, sum V (0 - P) / K_f, is booked in mass_ledger::floor_added. Pipe flows and the
 /// ledger use the unclipped solution, so the ledger balances to solver precision.
 /// floor_added() gives the clipped volume per domain for the last step (e.g. the cavitation
-/// void of the wellbore, experiment/hydraulic_fracture.hpp).
+/// void of the wellbore, hfdem_scenarios/hydraulic_fracture.hpp).
 ///
 /// Extra compliance (option, set_extra_compliance): a per-domain storage C_d [m^3/Pa] added to
 /// the fluid's, (V_d / K_f + C_d) (P^{n+1} - P^n) / dt on the left (e.g. the injection system's
-/// compliance at the wellbore, experiment/hydraulic_fracture.hpp); the ledger books C_d dP in
+/// compliance at the wellbore, hfdem_scenarios/hydraulic_fracture.hpp); the ledger books C_d dP in
 /// `compressed` and the floor's share as (V_d / K_f + C_d) (0 - P). Empty (default) = none, and
 /// the arithmetic is then exactly the plain scheme's.
 /// The only header of the library that includes <Eigen/Sparse>.

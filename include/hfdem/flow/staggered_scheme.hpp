@@ -18,7 +18,7 @@
 /// The scheme changes the coupling's state only through its hooks (book_volume_deficit,
 /// ignore_volume_change, hold_dry, wet) and writes its forces through its own
 /// pressure_force_writer; the coupling itself writes none (apply_forces = false).
-/// Every experiment that injects into a coupled specimen uses it (experiment/hydraulic_fracture.hpp).
+/// Every experiment that injects into a coupled specimen uses it (hfdem_scenarios/hydraulic_fracture.hpp).
 #pragma once
 #include <hfdem/core/error.hpp>
 #include <hfdem/core/param_fields.hpp>

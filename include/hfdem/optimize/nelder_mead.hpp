@@ -2,7 +2,7 @@
 /// \file Derivative-free minimisation by the Nelder–Mead simplex method (Nelder & Mead 1965,
 /// Comput. J. 7:308; the standard coefficients and the ordering / tie rules of Lagarias et al.
 /// 1998, SIAM J. Optim. 9:112) inside a box: every trial point is projected onto
-/// [lower, upper]. Used by the automatic calibration (experiment/calibration_fit.hpp) over
+/// [lower, upper]. Used by the automatic calibration (hfdem_scenarios/calibration_fit.hpp) over
 /// log-scaled micro-parameters, where one objective value is a set of simulations, so the
 /// evaluation cap, a target value and a caller's stop predicate end the search as well as the
 /// usual simplex-size and value-spread tolerances.

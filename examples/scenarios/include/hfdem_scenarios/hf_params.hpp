@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// \file hf_params: every setting of one hydraulic-fracturing run (experiment/hydraulic_fracture.hpp),
+/// \file hf_params: every setting of one hydraulic-fracturing run (hfdem_scenarios/hydraulic_fracture.hpp),
 /// and `hf_fields`, its one field table (core/param_fields.hpp): each field is named once there,
 /// with its check and how it enters the parameter text a checkpoint stores (params_text). The
 /// coupling scheme's settings are the nested flow::staggered_params (flow/staggered_scheme.hpp,
@@ -54,7 +54,7 @@ struct hf_params {
   /// Aperture law; unset = calibrate w0 on the confined specimen to the sample's permeability.
   std::optional<flow::residual_closure::params> aperture{};
   double tension_multiplier = 1.0;    ///< m_w [-] in [0, 1] when calibrating
-  /// Further joints (natural fractures, experiment/hf_natural_fractures.hpp), installed after the
+  /// Further joints (natural fractures, hfdem_scenarios/hf_natural_fractures.hpp), installed after the
   /// notch and before the equilibrium: called with the simulation and the site; returns the
   /// fracture pipe aperture w_f of each joint set [m] (flow/aperture/per_joint_set.hpp; 0 or a
   /// set beyond the end: the matrix law). Unset: none. A restored run has them from its checkpoint.
