@@ -49,7 +49,6 @@ get_target_property(_tomlpp_include tomlplusplus::tomlplusplus INTERFACE_INCLUDE
 target_link_libraries(test_scenarios PRIVATE hfdem_scenarios)
 target_include_directories(test_scenarios SYSTEM PRIVATE ${_tomlpp_include})  # header-only, as the examples
 target_include_directories(test_scenarios PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
-target_link_libraries(test_flow PRIVATE hfdem_scenarios)  # the hydraulic-fracture cases of the coupling tests
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
 

@@ -1,19 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Divergence guards of the coupled injection (analysis/divergence_guard.hpp, issue 23 item 3):
 // each guard trips just past its limit and not at it, its message names the guard, the flow
-// step, the time, the value and the limit; the limits are validated; P_ref is the Kirsch bound;
-// a hydraulic-fracturing run with a flow step far too long for the breakdown
-// (pressure_step = 1e8 Pa, the issue's probe, which the examples refuse up front) stops with a
-// named guard instead of ending with a 100 MPa "breakdown".
+// step, the time, the value and the limit; the limits are validated; P_ref is the Kirsch bound
+// (the guards on a hydraulic-fracturing run: tests/scenarios/test_hf_scheme.cpp).
 #include <doctest/doctest.h>
 
 #include <hfdem/analysis/divergence_guard.hpp>
-#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include <string>
 
 namespace an = hfdem::analysis;
-namespace ex = hfdem::experiment;
 
 namespace {
 std::string message_of(const an::divergence_limits& lim, const an::divergence_reference& ref,
@@ -137,41 +133,4 @@ TEST_CASE("divergence guard: the limits are validated, naming the field") {
   l = {};
   l.ledger_tolerance = -1;
   CHECK(refused(l, "divergence.ledger_tolerance"));
-  ex::hf_params p{};
-  p.divergence.bond_break_fraction = 0;
-  CHECK_THROWS_AS(p.validate(), hfdem::invalid_parameter);
-}
-
-TEST_CASE("divergence guard: a flow step of 100 MPa stops the run at the pressure-rise guard when it is on (issue 23 probe)") {
-  // a 3 cm mortar square as tests/flow/test_injection_compliance.cpp's small rig
-  ex::hf_params p{};
-  p.sample = {"test", "mortar", 0.03, 6e-3, 0.02, 8e6, 2e6, ex::notch_direction::along_sigma_H, 0.02, 0.15};
-  p.r_min = 0.6e-3;
-  p.settle_cycles = 1000;
-  p.max_flow_steps = 40;
-  p.scheme.pressure_step = 1e8;
-  p.scheme.force_relaxation = 0.5;  // the recorded figures were made with omega = 0.5 (the library default is 0.25)
-  p.divergence.pressure_rise_fraction = 0.5;
-  ex::hydraulic_fracture hf(p);
-  hf.build();
-  std::string what;
-  std::size_t records = 0;
-  try {
-    hf.inject([&](const ex::hydraulic_fracture&, const ex::hf_record&) { ++records; });
-  } catch (const hfdem::simulation_error& e) {
-    what = e.what();
-  }
-  CAPTURE(what);
-  CHECK(has(what, "divergence guard 'pressure rise'"));
-  CHECK(has(what, "flow step 1,"));
-  CHECK(records == 1);  // the record of the step went to the observer first
-  // without the guards the run ends normally (its time cap) on that nonsense
-  const double pref = an::kirsch_reference_pressure(8e6, 2e6, 3.5e6);  // mortar target T 3.5 MPa
-  p.divergence.enabled = false;
-  ex::hydraulic_fracture free_run(p);
-  free_run.build();
-  CHECK_NOTHROW(free_run.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {}));
-  REQUIRE(!free_run.records().empty());
-  CHECK(free_run.records().front().pressure > 0.5 * pref);
-  CHECK(free_run.stop() != ex::hf_stop::running);
 }

@@ -4,17 +4,16 @@
 // permeameter on a bonded specimen holding one fracture along the flow.
 #include <doctest/doctest.h>
 
-#include <hfdem_scenarios/hf_specimen.hpp>
 #include <hfdem/lab/permeameter.hpp>
 #include <hfdem/flow/aperture/constant_aperture.hpp>
 #include <hfdem/flow/aperture/per_joint_set.hpp>
 #include <hfdem/flow/fracture_permeability.hpp>
+#include <hfdem/specimen/genesis.hpp>
 #include <hfdem/specimen/joints.hpp>
 
 #include <cmath>
 #include <memory>
 
-namespace ex = hfdem::experiment;
 namespace lab = hfdem::lab;
 namespace fl = hfdem::flow;
 using hfdem::vec;
@@ -53,11 +52,12 @@ TEST_CASE("fracture permeability: per_joint_set gives a fracture's pipes w_f (+ 
 TEST_CASE("fracture permeability: the permeameter on a specimen with one fracture along the flow measures the set k_f within 10 %") {
   // A 4 cm mortar specimen (the coarse R3 resolution of a 10 cm sample, r_min 0.75 mm) at 1 MPa,
   // a horizontal fracture across it slightly off the mid-line, SPEC R5's three permeabilities.
-  auto sim = std::make_unique<ex::hf_simulation>();
-  ex::hf_specimen_report rep;
+  auto sim = std::make_unique<hfdem::simulation<hfdem::specimen::genesis_model>>();
   const auto& mat = hfdem::specimen::material_by_name("mortar");
-  const auto g = ex::hf_genesis_params(0.04, 0.75e-3, 3);
-  const auto v = ex::build_hf_specimen(*sim, mat, g, 1e6, 1e6, rep, [](const auto&) {});
+  const hfdem::specimen::genesis_params g{.width = 0.04, .height = 0.04, .r_min = 0.75e-3, .seed = 3};
+  hfdem::specimen::genesis_report rep;
+  const auto v = hfdem::specimen::generate(*sim, mat, g, rep);
+  hfdem::specimen::install_confinement(*sim, v, 1e6, 1e6, g);
   const auto box = hfdem::specimen::box_of(*sim, v);
   const double ym = 0.5 * (box.y0 + box.y1) + 0.137e-3;
   const auto jr = hfdem::specimen::install_joint_segment(*sim, vec<dim2, double>(box.x0 - 1e-3, ym),

@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Extra per-domain storage of the implicit solver (implicit_solver::set_extra_compliance) and
-// the injection-system compliance of the hydraulic-fracturing experiment built on it
-// (hf_params::injection_compliance): analytic decay and ramp with the storage V / K_f + C,
-// exact ledger, bit-identical default, and the wellbore's early pressurisation rate
-// Q / (V_w / K_f + C).
+// Extra per-domain storage of the implicit solver (implicit_solver::set_extra_compliance):
+// analytic decay and ramp with the storage V / K_f + C, exact ledger, bit-identical default (the
+// injection-system compliance of the hydraulic-fracturing experiment built on it:
+// tests/scenarios/test_hf_scheme.cpp).
 #include <doctest/doctest.h>
 
-#include <hfdem_scenarios/hydraulic_fracture.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
 #include <hfdem/flow/flow_state.hpp>
 
@@ -17,7 +15,6 @@
 
 using namespace hfdem::flow;
 using flow_fixture::v2;
-namespace ex = hfdem::experiment;
 
 namespace {
 using net_t = domain_network<double>;
@@ -44,19 +41,6 @@ struct two_domains {
   }
 };
 
-// A 3 cm mortar square, 6 mm wellbore, sigma_H = 8 MPa, sigma_h = 2 MPa, R_min 0.6 mm, notch
-// along sigma_H, the first flow steps only.
-ex::hf_params small_rig(double compliance) {
-  ex::hf_params p{};
-  p.sample = {"test", "mortar", 0.03, 6e-3, 0.02, 8e6, 2e6, ex::notch_direction::along_sigma_H, 0.02, 0.15};
-  p.r_min = 0.6e-3;
-  p.settle_cycles = 1000;
-  p.max_flow_steps = 12;
-  p.injection_compliance = compliance;
-  p.scheme.pressure_step = 0.1e6;  // the recorded figures were made at 0.1 MPa (4x faster than the 0.025 MPa default)
-  p.scheme.force_relaxation = 0.5;  // the recorded figures were made with omega = 0.5 (the library default is 0.25)
-  return p;
-}
 
 }  // namespace
 
@@ -115,47 +99,4 @@ TEST_CASE("implicit solver, extra compliance: empty = bit-identical to the plain
                        hfdem::invalid_parameter);
   s.set_extra_compliance(std::vector<double>{1e-15});   // one entry, two domains
   CHECK_THROWS_WITH_AS(s.step(a.net, a.st, 0.01), doctest::Contains("extra_compliance"), hfdem::invalid_parameter);
-}
-
-TEST_CASE("hydraulic_fracture, injection compliance: early rate Q / (V_w/K_f + C), wellbore balance to 1e-6") {
-  // C = 2 V_w / K_f (a stiff lab system: the storage triples), against no compliance
-  ex::hf_params p0 = small_rig(0);
-  ex::hydraulic_fracture a(p0);
-  a.build();
-  a.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
-  const double q = p0.injection_rate / p0.sample.open_length, kf = p0.fluid_bulk_modulus;
-  const double vw = kf * q * a.ramp_dt() / p0.scheme.pressure_step;   // V_w at the start (dt_ramp = dP V_w / (K_f Q))
-  const double c = 2 * vw / kf;
-  ex::hydraulic_fracture b(small_rig(c));
-  b.build();
-  b.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
-  REQUIRE(a.records().size() >= 3);
-  REQUIRE(b.records().size() >= 3);
-  const auto& ra = a.records()[2];
-  const auto& rb = b.records()[2];
-  MESSAGE("V_w " << vw << " m^2; rate without C " << ra.pressure / ra.time << " (analytic " << kf * q / vw << "), with C "
-                 << rb.pressure / rb.time << " (analytic " << q / (vw / kf + c) << ") Pa/s");
-  // the first three flow steps: the rigid-hole ramp (the wall's own compliance and the first
-  // outflow make the measured rate 3-4 % lower without C)
-  CHECK(ra.pressure / ra.time == doctest::Approx(kf * q / vw).epsilon(0.05));
-  CHECK(rb.pressure / rb.time == doctest::Approx(q / (vw / kf + c)).epsilon(0.02));
-  // storages in series: the wall's (measured without C, as Q / rate - V_w / K_f) plus C
-  // predict the compliant rate
-  const double s_wall = q / (ra.pressure / ra.time);
-  CHECK(rb.pressure / rb.time == doctest::Approx(q / (s_wall + c)).epsilon(2e-3));
-  CHECK(b.ramp_dt() == doctest::Approx(3 * a.ramp_dt()).epsilon(1e-9));   // dt_ramp = dP / ramp
-  for (const auto* h : {&a, &b}) {
-    const auto& r = h->records().back();
-    CHECK(std::abs(r.injected + r.wellbore_void - r.wellbore_storage - r.wellbore_outflow) < 1e-6 * r.injected);
-    const auto& L = h->flow().state().ledger;
-    CHECK(std::abs(L.imbalance()) < 1e-6 * L.scale());
-  }
-  // the storage of the compliant run includes C dP (about 2/3 of it)
-  const auto& r = b.records().back();
-  CHECK(c * r.pressure > 0.5 * r.wellbore_storage);
-}
-
-TEST_CASE("hydraulic_fracture, injection compliance: a negative value throws invalid_parameter naming it") {
-  auto p = small_rig(-1e-15);
-  CHECK_THROWS_WITH_AS(ex::hydraulic_fracture{p}, doctest::Contains("injection_compliance"), hfdem::invalid_parameter);
 }

@@ -2,10 +2,9 @@
 // The staggered scheme's library pieces (flow/staggered_scheme.hpp): the coupling hooks it uses
 // keep the mass ledger exact (a booked volume deficit is fluid the compressed storage gives up,
 // MODEL.md §8.4), a dry domain is a zero-pressure sink until wet, every parameter is checked
-// naming the field, and the field tables (core/param_fields.hpp) name every field once.
+// naming the field (the field tables with hf_params': tests/scenarios/test_hf_scheme.cpp).
 #include <doctest/doctest.h>
 
-#include <hfdem_scenarios/hf_params.hpp>
 #include <hfdem/flow/aperture/constant_aperture.hpp>
 #include <hfdem/flow/coupling.hpp>
 #include <hfdem/flow/implicit_solver.hpp>
@@ -118,38 +117,7 @@ TEST_CASE("staggered_params: every bad value throws invalid_parameter naming the
     c.set(p);
     const std::string named = "parameter '" + std::string(c.field) + "'";
     CHECK_THROWS_WITH_AS(p.validate(), doctest::Contains(named.c_str()), invalid_parameter);
-    experiment::hf_params h{};
-    c.set(h.scheme);
-    CHECK_THROWS_WITH_AS(h.validate(), doctest::Contains(named.c_str()), invalid_parameter);
   }
   CHECK(staggered_params{.force_relaxation = 1.0}.force_relaxation == 1.0);
   CHECK_NOTHROW(staggered_params{.force_relaxation = 1.0}.validate());  // omega = 1: no relaxation
-}
-
-TEST_CASE("parameter tables: every field named once, every text key once, a changed field changes the text") {
-  std::set<std::string_view> names;
-  for (const auto& f : staggered_fields) CHECK(names.insert(f.name).second);
-  for (const auto& f : experiment::hf_fields) CHECK(names.insert(f.name).second);
-  const experiment::hf_params p{};
-  const std::string text = p.text();
-  std::istringstream in(text);
-  std::set<std::string> keys;
-  for (std::string kv; in >> kv;) {
-    CAPTURE(kv);
-    const auto eq = kv.find('=');
-    REQUIRE(eq != std::string::npos);
-    CHECK(keys.insert(kv.substr(0, eq)).second);
-  }
-  for (const char* k : {"force_relaxation", "undrained_split", "mech_steps", "pressure_step", "volume_change_cap",
-                        "cavitation_void", "dry_pores", "zero_pressure_rule", "settle_cycles", "max_flow_steps"})
-    CHECK(keys.count(k) == 1);
-  auto q = p;
-  q.scheme.force_relaxation = 0.3;
-  CHECK(q.text() != text);
-  q = p;
-  q.scheme.pressure_force = pressure_force_form::thesis;
-  CHECK(q.text().find("pressure_force=thesis") != std::string::npos);
-  q = p;
-  q.settle_cycles = 10;
-  CHECK(q.text() != text);
 }

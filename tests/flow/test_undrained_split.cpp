@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The undrained split of hfdem_scenarios/hydraulic_fracture.hpp on a synthetic scalar staggered
+// The undrained split of flow/staggered_scheme.hpp on a synthetic scalar staggered
 // scheme: one closed pore (volume V = V0 + A x) whose wall is a damped piston on a spring k_m,
 // filled at rate Q; per flow step quasi-static mechanical sub-steps, then one backward-Euler
 // pressure update, then P_r += omega (P - P_r). With the fluid-over-mechanical stiffness ratio
@@ -9,12 +9,10 @@
 // dP/dt = Q K_f / (V0 (1 + k_f c)) (fluid and pore storage in series).
 #include <doctest/doctest.h>
 
-#include <hfdem_scenarios/hydraulic_fracture.hpp>
+#include <hfdem/flow/staggered_scheme.hpp>
 
 #include <cmath>
 #include <filesystem>
-
-namespace ex = hfdem::experiment;
 
 namespace {
 
@@ -73,41 +71,4 @@ TEST_CASE("undrained split: undrained_pressure is p_r + K_f (V_ref - V) / V_ref,
   CHECK(hfdem::flow::undrained_pressure(2e6, 1e-6, 0.999e-6, 1e9) == doctest::Approx(3e6));   // 0.1 % closure: +1 MPa
   CHECK(hfdem::flow::undrained_pressure(2e6, 1e-6, 1.001e-6, 1e9) == doctest::Approx(1e6));   // 0.1 % opening: -1 MPa
   CHECK(hfdem::flow::undrained_pressure(2e6, 1e-6, 1.01e-6, 1e9) == 0.0);                    // cavitates
-}
-
-TEST_CASE("undrained split: undrained_interval 0 throws invalid_parameter naming it") {
-  ex::hf_params p{};
-  p.scheme.undrained_interval = 0;
-  CHECK_THROWS_WITH_AS(ex::hydraulic_fracture{p}, doctest::Contains("undrained_interval"), hfdem::invalid_parameter);
-}
-
-TEST_CASE("undrained split: a hydraulic_fracture checkpoint restarts bit-identically (hf.vref restored)") {
-  ex::hf_params p{};
-  p.sample = {"test", "mortar", 0.03, 6e-3, 0.02, 8e6, 2e6, ex::notch_direction::along_sigma_H, 0.02, 0.15};
-  p.r_min = 0.6e-3;
-  p.settle_cycles = 1000;
-  p.max_flow_steps = 16;
-  p.scheme.pressure_step = 0.1e6;  // the recorded figures were made at 0.1 MPa (4x faster than the 0.025 MPa default)
-  p.scheme.force_relaxation = 0.5;  // the recorded figures were made with omega = 0.5 (the library default is 0.25)
-  const auto path = (std::filesystem::temp_directory_path() / "hfdem_test_undrained_split.ckp").string();
-  ex::hydraulic_fracture whole(p);
-  whole.build();
-  whole.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
-  ex::hydraulic_fracture first(p);
-  first.build();
-  const bool done = first.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {},
-                                 [](const ex::hydraulic_fracture& h) { return h.flow_steps() == 8; });
-  REQUIRE(!done);
-  first.save_checkpoint(path);
-  ex::hydraulic_fracture second(p);
-  second.restore(path);
-  second.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});
-  REQUIRE(second.records().size() == whole.records().size());
-  for (std::size_t k = 0; k < whole.records().size(); ++k) {
-    CAPTURE(k);
-    CHECK(second.records()[k].pressure == whole.records()[k].pressure);   // bit-identical
-    CHECK(second.records()[k].mech_steps == whole.records()[k].mech_steps);
-  }
-  std::filesystem::remove(path);
-  std::filesystem::remove(path + ".prev");
 }

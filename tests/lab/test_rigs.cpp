@@ -43,7 +43,7 @@ constexpr double recorded_young = 24.8e9;    // [Pa], plane stress, 20-60 % wind
 
 }  // namespace
 
-TEST_CASE("experiment: ramp factor and stopping rule on a synthetic record") {
+TEST_CASE("rigs: ramp factor and stopping rule on a synthetic record") {
   CHECK(ramp_factor(0, 100) == doctest::Approx(0.0));
   CHECK(ramp_factor(50, 100) == doctest::Approx(0.5));
   CHECK(ramp_factor(25, 100) == doctest::Approx(0.5 * (1 - std::cos(0.25 * 3.14159265358979323846))));
@@ -106,7 +106,7 @@ TEST_CASE("experiment: ramp factor and stopping rule on a synthetic record") {
   CHECK(stopped_at == 21);
 }
 
-TEST_CASE("experiment: small mortar UCS equals its regression record") {
+TEST_CASE("rigs: small mortar UCS equals its regression record") {
   const auto r = ucs_of(1, 3e-7);
   REQUIRE(r.reason == stop_reason::post_peak_drop);
   const auto& h = r.history;
@@ -122,7 +122,7 @@ TEST_CASE("experiment: small mortar UCS equals its regression record") {
   CHECK(f.poisson < 0.4);
 }
 
-TEST_CASE("experiment: strain-controlled UCS records one equilibrated sample per increment") {
+TEST_CASE("rigs: strain-controlled UCS records one equilibrated sample per increment") {
   const auto& s = specimen_of(1);
   const single_thread one;
   auto sim = s.sim;
@@ -143,7 +143,7 @@ TEST_CASE("experiment: strain-controlled UCS records one equilibrated sample per
   CHECK(r.history.samples.back().axial_stress < 0.8 * r.peak_stress);
 }
 
-TEST_CASE("experiment: direct tension and Brazilian records follow their definitions") {
+TEST_CASE("rigs: direct tension and Brazilian records follow their definitions") {
   const auto& s = specimen_of(1);
   const single_thread one;
   {
@@ -181,7 +181,7 @@ TEST_CASE("experiment: direct tension and Brazilian records follow their definit
   }
 }
 
-TEST_CASE("experiment: Brazilian disc with platen friction splits at a reproducible load") {
+TEST_CASE("rigs: Brazilian disc with platen friction splits at a reproducible load") {
   // Frictionless platens (the vessel's walls), a 5 % stop and carved rim discs hanging on one
   // bond: the load fell with no bond broken and the test ended there (mortar, SPEC size:
   // 1.2-10.8 MPa over 5 seeds; here seeds 1-3 give 5.3-10.8 MPa with friction alone). With the
@@ -206,7 +206,7 @@ TEST_CASE("experiment: Brazilian disc with platen friction splits at a reproduci
   CHECK(*lo > 5e6);  // well above the 1.2-5.3 MPa of the early stops
 }
 
-TEST_CASE("experiment: flattened Brazilian disc keeps its discs between the flats") {
+TEST_CASE("rigs: flattened Brazilian disc keeps its discs between the flats") {
   const auto& s = specimen_of(1);
   const single_thread one;
   auto sim = s.sim;
