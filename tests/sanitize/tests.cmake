@@ -3,9 +3,9 @@
 # of the readers (tests/fuzz, 300 mutations per seed instead of the Release ctest's 2000); any
 # report fails the test (-fno-sanitize-recover). The scratch build is built without NDEBUG, so
 # toml++'s internal assertions are on during the replay (docs/failure.md "Fuzzing the readers").
-# Folders left out for CI time (docs/failure.md "Sanitizer ctest"): model and optimize (the
-# calibration suites), flow and specimen (whole-specimen genesis and coupled runs; not measured
-# under the sanitizers yet). run_sanitized.cmake also takes ARGS_<folder> (doctest arguments,
+# Folders left out for CI time (docs/failure.md "Sanitizer ctest"): model, optimize and lab,
+# flow and specimen (whole-specimen genesis and coupled runs; not measured under the sanitizers
+# yet), scenarios (hydraulic-fracturing experiments and calibration suites). run_sanitized.cmake also takes ARGS_<folder> (doctest arguments,
 # e.g. --test-case-exclude) and SKIP_SOURCES (test sources left out of the scratch build) for a
 # subset of a folder. HFDEM_SANITIZE_TESTS=OFF skips the test.
 option(HFDEM_SANITIZE_TESTS "Build and run the unit tests under ASan+UBSan as a ctest" ON)
