@@ -7,6 +7,7 @@
 
 #include <hfdem/analysis/divergence_guard.hpp>
 
+#include <limits>
 #include <string>
 
 namespace an = hfdem::analysis;
