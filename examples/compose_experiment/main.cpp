@@ -5,8 +5,8 @@
 // one slot, the model, for discs joined by flat joints (contact::flat_joint, docs/flat_joint.md)
 // instead of parallel bonds, and injects into a small notched specimen: a 3 cm mortar square,
 // 6 mm wellbore, sigma_H = 8 MPa along x, sigma_h = 2 MPa, R_min 0.6 mm (about 360 discs).
-// Before the first crack the wellbore is a rigid hole filled at Q per metre of thickness, so its
-// pressure rises at K_f Q / V_w (MODEL.md §8.5); the wellbore's fluid balance
+// Before the first crack the wellbore is nearly a rigid hole filled at Q per metre of thickness,
+// so its pressure rises at about K_f Q / V_w (MODEL.md §8.5); the wellbore's fluid balance
 //   injected + void = storage + outflow
 // holds at every step (docs/hydraulic_fracture.md). Writes DIR/summary.json with both checks and
 // the breakdown; tests/examples/check_compose_experiment.py reads them.
@@ -60,7 +60,10 @@ int main(int argc, char** argv) {
     hf.build();
     const auto& net = hf.flow().network();
     const double v_w = net.volume(net.wellbore());  // the wellbore's pore area before injection [m^2]
-    hf.inject([](const flat_joint_fracture&, const experiment::hf_record&) {});
+    double dv_early = 0;  // wellbore area change over the first three flow steps [m^2]
+    hf.inject([&](const flat_joint_fracture& h, const experiment::hf_record&) {
+      if (h.records().size() == 3) dv_early = h.flow().state().last_volume[net.wellbore()] - v_w;
+    });
 
     const auto& rec = hf.records();
     if (rec.size() < 3) throw simulation_error("compose_experiment: fewer than 3 flow steps");
@@ -78,6 +81,10 @@ int main(int argc, char** argv) {
     j["flat_joints"] = double(flat_joints);
     j["rigid_hole_rate_Pa_s"] = kf * q / v_w;                      // K_f Q / V_w
     j["early_rate_Pa_s"] = rec[2].pressure / rec[2].time;          // the first three flow steps
+    // the wall is not rigid: dV_w < 0 (the specimen still settles) raises the rate, dV_w > 0 and
+    // the outflow lower it; storage alone then gives K_f (Q t - dV_w - outflow) / (V_w t)
+    j["early_wellbore_area_change_fraction"] = dv_early / rec[2].injected;
+    j["early_outflow_fraction"] = rec[2].wellbore_outflow / rec[2].injected;
     j["wellbore_balance_relative"] =
         (last.injected + last.wellbore_void - last.wellbore_storage - last.wellbore_outflow) / last.injected;
     const auto& L = hf.flow().state().ledger;

@@ -24,10 +24,10 @@ endif()
 # The hydraulic-fracture scenario with one policy swapped (examples/compose_experiment: a
 # flat-joint model): rigid-hole ramp K_f Q / V_w, wellbore balance, a breakdown.
 if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
-  add_test(NAME "examples: compose_experiment (flat-joint model) pressurises at K_f Q / V_w within 5 %, wellbore balance 1e-6, breaks"
+  add_test(NAME "examples: compose_experiment (flat-joint model) pressurises at K_f Q / V_w within 10 % explained by the hole's storage, wellbore balance 1e-6, breaks"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_compose_experiment.py
                    --work ${CMAKE_CURRENT_BINARY_DIR}/compose_experiment_out $<TARGET_FILE:compose_experiment>)
-  set_tests_properties("examples: compose_experiment (flat-joint model) pressurises at K_f Q / V_w within 5 %, wellbore balance 1e-6, breaks"
+  set_tests_properties("examples: compose_experiment (flat-joint model) pressurises at K_f Q / V_w within 10 % explained by the hole's storage, wellbore balance 1e-6, breaks"
                        PROPERTIES TIMEOUT 1800)
 endif()
 # Divergence guards (analysis/divergence_guard.hpp): issue 23's drained-split probe blew the
