@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // hydraulic_fracture (SPEC.md §4, R3; issue 6 item 5): one SPEC sample, from genesis to the
-// fracture reaching the boundary (experiment/hydraulic_fracture.hpp), and its measurements
+// fracture reaching the boundary (hfdem_scenarios/hydraulic_fracture.hpp), and its measurements
 // (analysis/pressure_events.hpp, analysis/fracture_metrics.hpp, analysis/breakdown_criteria.hpp).
 //
 //   build/examples/hydraulic_fracture --sample mortar --out DIR [--resolution coarse|spec]
@@ -13,7 +13,7 @@
 //       --volume-cap, --no-cavitation-void, --drained-split, --pressure-force exact|thesis,
 //       --notch-length mm, --model default|study: common/hf_options.hpp)
 //       [--no-specimen-tension] [--specimen-tensile-strength Pa] (the direct-tension twin for
-//       the *_specimen criteria keys, experiment/hf_tension_twin.hpp)
+//       the *_specimen criteria keys, hfdem_scenarios/hf_tension_twin.hpp)
 //
 // The run ends once the wellbore pressure has stabilised after the fracture reached a side
 // (docs/hydraulic_fracture.md, "Stop rule"); summary.json's stop_reason says why it ended, and the
@@ -46,9 +46,9 @@
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/fracture_pressurisation.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
-#include <hfdem/experiment/hf_tension_twin.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/hf_tension_twin.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/pictures.hpp>
 #include <hfdem/io/simulation_output.hpp>
@@ -81,6 +81,7 @@ using example_json::write_json_atomic;
 
 using namespace hfdem;
 namespace ex = hfdem::experiment;
+namespace lab = hfdem::lab;
 namespace an = hfdem::analysis;
 namespace fs = std::filesystem;
 namespace ck = example_checkpoint;
@@ -298,7 +299,7 @@ int main(int argc, char** argv) {
         example_params::choose_micro(p.sample.material, params_file, fitted_dir, shared.study());
     p.micro = micro_src.micro;
     example_hf::apply_model_preset(shared, p);  // --model study refuses contradicting settings
-    // natural fractures of the scenario (experiment/hf_natural_fractures.hpp): fillings by name,
+    // natural fractures of the scenario (hfdem_scenarios/hf_natural_fractures.hpp): fillings by name,
     // geometry checked here, before anything is built or written
     const ex::hf_fracture_plan plan = scen ? hfdem::examples::fracture_plan(*scen) : ex::hf_fracture_plan{};
     if (!plan.empty()) {
@@ -603,7 +604,7 @@ int main(int argc, char** argv) {
     j["micro_parameters_source"] = micro_src.source;
     j["micro_parameters_choice"] = micro_src.choice;
     j["micro_parameters_fit"] = micro_src.fit;
-    if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / ex::millidarcy;
+    if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / lab::millidarcy;
     j["target_permeability_md"] = p.sample.permeability_md;
     j["fluid_bulk_modulus_Pa"] = p.fluid_bulk_modulus;
     j["injection_compliance_m3_per_Pa_m"] = p.injection_compliance;

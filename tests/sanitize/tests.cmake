@@ -9,7 +9,7 @@
 # without their four whole-experiment studies (ARGS_flow: 53 of the folder's 60 s in Release,
 # each an ensemble of full hydraulic-fracturing runs); the specimen tests (genesis, natural
 # fractures) run whole. Left out for CI time (docs/failure.md "Sanitizer ctest"): model,
-# optimize and lab (the calibration suites and laboratory rigs). run_sanitized.cmake also takes
+# optimize, lab and scenarios (the calibration suites, laboratory rigs and hydraulic-fracturing experiments). run_sanitized.cmake also takes
 # SKIP_SOURCES (test sources left out of the scratch build). HFDEM_SANITIZE_TESTS=OFF skips both.
 option(HFDEM_SANITIZE_TESTS "Build and run the unit tests under ASan+UBSan as a ctest" ON)
 if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)

@@ -4,7 +4,7 @@
 // R_min 0.6 mm (about 360 discs), stepped as the recorded figures of those tests were made.
 // Each test sets what it varies (settle cycles, aperture, seed, time cap) on the result.
 #pragma once
-#include <hfdem/experiment/hf_params.hpp>
+#include <hfdem_scenarios/hf_params.hpp>
 
 namespace hfdem::test {
 

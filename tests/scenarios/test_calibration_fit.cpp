@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Automatic calibration driver (experiment/calibration_fit.hpp) on a synthetic surrogate whose
+// Automatic calibration driver (hfdem_scenarios/calibration_fit.hpp) on a synthetic surrogate whose
 // macro-properties are known smooth functions of the micro-parameters, with sensitivities that
 // differ from the driver's prior: it must reach targets made by the surrogate from hidden
 // micro-parameters within tolerance in a bounded number of evaluations; a bias of the
@@ -9,7 +9,7 @@
 #include <doctest/doctest.h>
 #include "support/invalid_input.hpp"
 
-#include <hfdem/experiment/calibration_fit.hpp>
+#include <hfdem_scenarios/calibration_fit.hpp>
 #include <hfdem/io/csv.hpp>
 
 #include "parameter_toml.hpp"  // examples/common: the examples' TOML parameter files
@@ -23,6 +23,7 @@
 
 using namespace hfdem;
 using namespace hfdem::experiment;
+using namespace hfdem::lab;
 using namespace example_params;
 
 namespace {

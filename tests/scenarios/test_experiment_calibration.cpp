@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The calibration suite on the laboratory-test rigs (experiment/calibration.hpp; the rigs
+// The calibration suite on the laboratory-test rigs (hfdem_scenarios/calibration.hpp; the rigs
 // themselves are tested in tests/lab/test_rigs.cpp): the quasi-static check (halving the
 // suite's platen rate changes the mean UCS by < 3 %), the suite's rate planning, and bad inputs
 // (params, target files, material files).
@@ -7,8 +7,8 @@
 #include "support/invalid_input.hpp"
 #include "support/mortar_specimens.hpp"
 
-#include <hfdem/experiment/calibration.hpp>
-#include <hfdem/experiment/parameter_file.hpp>
+#include <hfdem_scenarios/calibration.hpp>
+#include <hfdem_scenarios/parameter_file.hpp>
 #include <hfdem/lab/brazilian_test.hpp>
 #include <hfdem/lab/direct_tension.hpp>
 #include <hfdem/lab/uniaxial_test.hpp>
@@ -23,6 +23,7 @@
 
 using namespace hfdem;
 using namespace hfdem::experiment;
+using namespace hfdem::lab;
 using namespace example_params;
 
 namespace {

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The hydraulic-fracturing experiment (experiment/hydraulic_fracture.hpp) on small, coarse
+// The hydraulic-fracturing experiment (hfdem_scenarios/hydraulic_fracture.hpp) on small, coarse
 // specimens: event order, mass balance of the wellbore, fracture direction against sigma_H,
 // a breakdown regression value, and the bad scenarios.
 #include <doctest/doctest.h>
 
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/analysis/pressure_events.hpp>
-#include <hfdem/experiment/hydraulic_fracture.hpp>
+#include <hfdem_scenarios/hydraulic_fracture.hpp>
 
 #include "support/hf_rigs.hpp"
 

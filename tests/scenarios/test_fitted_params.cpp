@@ -7,7 +7,7 @@
 
 #include "fitted_params.hpp"  // examples/common
 
-#include <hfdem/experiment/hydraulic_fracture_samples.hpp>
+#include <hfdem_scenarios/hydraulic_fracture_samples.hpp>
 
 #include <filesystem>
 #include <fstream>
