@@ -111,17 +111,32 @@ void BM_mechanical_step(benchmark::State& state) {
 }
 BENCHMARK(BM_mechanical_step)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// A flow step after the discs moved: volumes, apertures, conductances, solver, forces.
-void BM_flow_step_explicit(benchmark::State& state) {
-  auto& r = explicit_lock();
+// Linear-solve counters of the implicit solver over the benchmark's steps (implicit_stats).
+template <class Flow>
+void solve_counters(benchmark::State& state, Flow& flow) {
+  const auto& s = flow.solver().stats();
+  const double n = double(std::max<std::uint64_t>(s.steps, 1));
+  state.counters["cg_iterations"] = double(s.cg_iterations) / n;
+  state.counters["fallbacks"] = double(s.fallbacks);
+  if constexpr (requires { s.factorisations; }) state.counters["factorisations"] = double(s.factorisations) / n;
+}
+
+// A flow step repeated on the same disc positions (invalidate_geometry: the geometry is
+// recomputed every time, the conductances stay those of one configuration).
+template <class Rig>
+void flow_step_same_positions(benchmark::State& state, Rig& r, double dt) {
   one_thread();
-  const double dt = r.sim->dt;
+  if constexpr (requires { r.flow->solver().reset_stats(); }) r.flow->solver().reset_stats();
   for (auto _ : state) {
     r.flow->invalidate_geometry();
-    r.flow->flow_step(dt);
+    r.flow->flow_step(dt > 0 ? dt : r.sim->dt);
   }
   counters(state, *r.sim, r.flow->network());
+  if constexpr (requires { r.flow->solver().stats(); }) solve_counters(state, *r.flow);
 }
+
+// A flow step after the discs moved: volumes, apertures, conductances, solver, forces.
+void BM_flow_step_explicit(benchmark::State& state) { flow_step_same_positions(state, explicit_lock(), 0); }
 BENCHMARK(BM_flow_step_explicit)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_flow_step_explicit_reidentify(benchmark::State& state) {
@@ -138,38 +153,10 @@ void BM_flow_step_explicit_reidentify(benchmark::State& state) {
 }
 BENCHMARK(BM_flow_step_explicit_reidentify)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Linear-solve counters of the implicit solver over the benchmark's steps (implicit_stats).
-template <class Flow>
-void solve_counters(benchmark::State& state, Flow& flow) {
-  const auto& s = flow.solver().stats();
-  const double n = double(std::max<std::uint64_t>(s.steps, 1));
-  state.counters["cg_iterations"] = double(s.cg_iterations) / n;
-  state.counters["fallbacks"] = double(s.fallbacks);
-  if constexpr (requires { s.factorisations; }) state.counters["factorisations"] = double(s.factorisations) / n;
-}
-
-void BM_flow_step_implicit(benchmark::State& state) {
-  auto& r = implicit_sub();
-  one_thread();
-  r.flow->solver().reset_stats();
-  for (auto _ : state) {
-    r.flow->invalidate_geometry();
-    r.flow->flow_step(1e-4);
-  }
-  counters(state, *r.sim, r.flow->network());
-  solve_counters(state, *r.flow);
-}
+void BM_flow_step_implicit(benchmark::State& state) { flow_step_same_positions(state, implicit_sub(), 1e-4); }
 BENCHMARK(BM_flow_step_implicit)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_flow_step_implicit_direct(benchmark::State& state) {
-  auto& r = implicit_sub_direct();
-  one_thread();
-  for (auto _ : state) {
-    r.flow->invalidate_geometry();
-    r.flow->flow_step(1e-4);
-  }
-  counters(state, *r.sim, r.flow->network());
-}
+void BM_flow_step_implicit_direct(benchmark::State& state) { flow_step_same_positions(state, implicit_sub_direct(), 1e-4); }
 BENCHMARK(BM_flow_step_implicit_direct)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The flow steps above with one mechanical step (not timed) before each: the discs moved, so the
@@ -201,17 +188,7 @@ rig<implicit_flow>& implicit_sub_ldlt() {
                               hfdem::flow::implicit_params<double>{.method = hfdem::flow::implicit_method::pcg_ldlt});
   return r;
 }
-void BM_flow_step_implicit_ldlt(benchmark::State& state) {
-  auto& r = implicit_sub_ldlt();
-  one_thread();
-  r.flow->solver().reset_stats();
-  for (auto _ : state) {
-    r.flow->invalidate_geometry();
-    r.flow->flow_step(1e-4);
-  }
-  counters(state, *r.sim, r.flow->network());
-  solve_counters(state, *r.flow);
-}
+void BM_flow_step_implicit_ldlt(benchmark::State& state) { flow_step_same_positions(state, implicit_sub_ldlt(), 1e-4); }
 BENCHMARK(BM_flow_step_implicit_ldlt)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_flow_step_implicit_ldlt_moved(benchmark::State& state) { flow_step_after_mech(state, implicit_sub_ldlt(), 1e-4); }
 BENCHMARK(BM_flow_step_implicit_ldlt_moved)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -32,13 +32,14 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
 endif()
 # Divergence guards (analysis/divergence_guard.hpp): issue 23's drained-split probe blew the
 # coarse mortar apart (every bond broken, wall stresses of 400 MPa) and went on; it must stop
-# with exit 3 naming the guard and the flow step (check_divergence.py, ~12 s).
+# with exit 3 naming the guard and the flow step (check_divergence.py, ~12 s). The probe is on the
+# SPEC §2 mortar row (--params spec): the fitted mortar file gives another specimen.
 if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
   add_test(NAME "examples: hydraulic_fracture drained-split probe stops at a divergence guard (exit 3, guard and step named)"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_divergence.py
                    --work ${CMAKE_CURRENT_BINARY_DIR}/divergence_drained_split
                    --want "divergence guard '" --want "flow step"
-                   -- $<TARGET_FILE:hydraulic_fracture> --sample mortar --resolution coarse --quiet --no-specimen-tension
+                   -- $<TARGET_FILE:hydraulic_fracture> --sample mortar --resolution coarse --quiet --no-specimen-tension --params spec
                    --relaxation 1 --drained-split --volume-cap 0 --no-cavitation-void)
   set_tests_properties("examples: hydraulic_fracture drained-split probe stops at a divergence guard (exit 3, guard and step named)"
                        PROPERTIES TIMEOUT 300)

@@ -33,13 +33,14 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
                    --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/sigkill_hydraulic_fracture
                    --every 40 --kills 3 --seed 7
                    -- --sample mortar --resolution coarse --pressure-step 0.1e6 --quiet)
+  # the recorded guard margins are those of the SPEC §2 mortar row (--params spec), not of the fitted file
   add_test(NAME "restart: hydraulic_fracture mortar coarse on 1 and 2 threads writes identical outputs"
            COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/thread_determinism.py
                    --exe $<TARGET_FILE:hydraulic_fracture> --work ${CMAKE_CURRENT_BINARY_DIR}/threads_hydraulic_fracture
                    --margin=pressure_over_P_ref=0.8205:0.05 --margin=pressure_rise_over_P_ref=0.0072:0.005
                    --margin=wall_stress_offset_over_P_ref=0.0038:0.003 --margin=bonds_broken_in_a_step_fraction=0.0004:0.0008
                    --margin=force_ratio=0.0095:0.002 --margin=ledger_error_over_injected=5e-12:1e-9
-                   -- --sample mortar --resolution coarse --pressure-step 0.1e6 --quiet)
+                   -- --sample mortar --resolution coarse --pressure-step 0.1e6 --params spec --quiet)
   # the flow examples: a restart with another option is refused naming it, one into another
   # run's folder by the folder's run key (that folder untouched), one into its own folder ends
   # with the same summary (refuse_other_run.py)
