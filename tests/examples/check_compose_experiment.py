@@ -16,34 +16,15 @@ summary.json against what holds for any model:
 
   check_compose_experiment.py --work DIR EXE
 """
-import json
 import os
-import shutil
-import subprocess
 import sys
 
-a = sys.argv[1:]
-work = os.path.abspath(a[a.index("--work") + 1])
-exe = os.path.abspath(a[-1])
-shutil.rmtree(work, ignore_errors=True)
-p = subprocess.run([exe, "--out", work], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=1800)
-print(p.stdout + p.stderr, end="")
-failures = []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import example_run  # noqa: E402
 
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-check(p.returncode == 0, "exit status %d (want 0)" % p.returncode)
-path = os.path.join(work, "summary.json")
-if not os.path.exists(path):
-    print("FAIL no summary.json in %s" % work)
-    sys.exit(1)
-with open(path) as f:
-    s = json.load(f)
+run = example_run.start(sys.argv[1:], timeout=1800)
+check = run.check
+s = run.summary
 check(s["flat_joints"] > s["discs"], "%d flat joints on %d discs (want more joints than discs)" % (s["flat_joints"], s["discs"]))
 r = s["early_rate_Pa_s"] / s["rigid_hole_rate_Pa_s"]
 check(0.9 < r < 1.1, "early dP/dt / (K_f Q / V_w) = %.4f (want in (0.9, 1.1))" % r)
@@ -53,4 +34,4 @@ check(abs(s["wellbore_balance_relative"]) < 1e-6, "wellbore balance %.3g (want <
 check(abs(s["ledger_imbalance_relative"]) < 1e-6, "ledger imbalance %.3g (want < 1e-6)" % s["ledger_imbalance_relative"])
 check(s["cracks"] > 0, "%d cracks (want > 0)" % s["cracks"])
 check(s["breakdown_MPa"] > 0.2, "breakdown %.3f MPa (want above the first flow steps' 0.1 MPa each)" % s["breakdown_MPa"])
-sys.exit(1 if failures else 0)
+run.finish()

@@ -16,34 +16,15 @@ summary.json against storage alone (MODEL.md §8.4 eq. 4-5, no outflow):
 
   check_compose_model.py --work DIR EXE
 """
-import json
 import os
-import shutil
-import subprocess
 import sys
 
-a = sys.argv[1:]
-work = os.path.abspath(a[a.index("--work") + 1])
-exe = os.path.abspath(a[-1])
-shutil.rmtree(work, ignore_errors=True)
-p = subprocess.run([exe, "--out", work], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
-print(p.stdout + p.stderr, end="")
-failures = []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import example_run  # noqa: E402
 
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-check(p.returncode == 0, "exit status %d (want 0)" % p.returncode)
-path = os.path.join(work, "summary.json")
-if not os.path.exists(path):
-    print("FAIL no summary.json in %s" % work)
-    sys.exit(1)
-with open(path) as f:
-    s = json.load(f)
+run = example_run.start(sys.argv[1:], timeout=300)
+check = run.check
+s = run.summary
 q_t = s["rate_m2_s"] * s["time_s"]
 check(abs(s["injected_m3"] - q_t) <= 1e-12 * q_t, "injected %.6g m^3 = Q t %.6g m^3" % (s["injected_m3"], q_t))
 check(abs(s["mass_balance_relative_error"]) < 5e-4,
@@ -56,4 +37,4 @@ check(s["wellbore_pressure_MPa"] > s["mean_pressure_MPa"] > 0,
       "wellbore %.4f MPa > mean %.4f MPa > 0" % (s["wellbore_pressure_MPa"], s["mean_pressure_MPa"]))
 check(s["bonds_broken"] == 0, "no bond broke (%d)" % s["bonds_broken"])
 check(abs(s["ledger_imbalance_relative"]) < 1e-9, "ledger imbalance %.3g (want < 1e-9)" % s["ledger_imbalance_relative"])
-sys.exit(1 if failures else 0)
+run.finish()
