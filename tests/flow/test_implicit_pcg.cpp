@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "flow/packing.hpp"
 
@@ -48,6 +50,19 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 }  // namespace
 
+// Largest pressure change of the reference step (p0 -> ref) and largest difference of the
+// tested solve from the reference.
+inline std::pair<double, double> step_change_and_difference(const std::vector<double>& p0,
+                                                            const std::vector<double>& ref,
+                                                            const std::vector<double>& other) {
+  double change = 0, diff = 0;
+  for (std::size_t d = 0; d < p0.size(); ++d) {
+    change = std::max(change, std::abs(ref[d] - p0[d]));
+    diff = std::max(diff, std::abs(other[d] - ref[d]));
+  }
+  return {change, diff};
+}
+
 TEST_CASE("implicit pcg: each step's pressure change equals the direct solve's within 1e-6 of it (tolerance 1e-8)") {
   pcg_case c;
   implicit_solver<double> cg({.method = implicit_method::pcg, .tolerance = 1e-8});
@@ -61,11 +76,7 @@ TEST_CASE("implicit pcg: each step's pressure change equals the direct solve's w
     const std::vector<double> p0 = a.pressure;
     lu.step(c.net, a, dt);
     cg.step(c.net, b, dt);
-    double change = 0, diff = 0;
-    for (std::size_t d = 0; d < p0.size(); ++d) {
-      change = std::max(change, std::abs(a.pressure[d] - p0[d]));
-      diff = std::max(diff, std::abs(b.pressure[d] - a.pressure[d]));
-    }
+    const auto [change, diff] = step_change_and_difference(p0, a.pressure, b.pressure);
     REQUIRE(change > 0);
     CHECK(diff <= 1e-6 * change);
     CHECK(cg.stats().last_iterations > 0);
@@ -141,11 +152,7 @@ TEST_CASE("implicit pcg_ldlt: conductances changing 2 % per step reuse the facto
     const std::vector<double> p0 = a.pressure;
     lu.step(c.net, a, dt);
     cg.step(c.net, b, dt);
-    double change = 0, diff = 0;
-    for (std::size_t d = 0; d < p0.size(); ++d) {
-      change = std::max(change, std::abs(a.pressure[d] - p0[d]));
-      diff = std::max(diff, std::abs(b.pressure[d] - a.pressure[d]));
-    }
+    const auto [change, diff] = step_change_and_difference(p0, a.pressure, b.pressure);
     REQUIRE(change > 0);
     // M^-1 A has its spectrum in [1 - 2a, 1 + 2a] x the drift since the factorisation, so
     // the error bound is the tolerance's (file comment), far inside 1e-6
