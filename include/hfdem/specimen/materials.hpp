@@ -73,6 +73,15 @@ inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 inline constexpr double MPa = 1e6, GPa = 1e9;
 }  // namespace detail
 
+/// E target of sandstone 2 [Pa]. SPEC.md §2 prints 73.5 GPa; read as 7.35 GPa because the
+/// study's own micro-parameters give the two sandstones the same E / E_c (14.71 / 11 = 1.337,
+/// 7.35 / 5.5 = 1.336; same kn/ks, friction and bond radius), E/UCS = 173 is a sandstone's
+/// (73.5 GPa would be 1 725, stiffer than quartzite), and a bonded-disc assembly of E_c 5.5 GPa
+/// cannot reach 73.5 GPa (docs/calibration.md "Sandstone 2: the E target").
+inline constexpr double sandstone2_young_modulus_target = 7.35 * detail::GPa;
+/// The figure as printed in SPEC.md §2 [Pa], kept for the record (not a target).
+inline constexpr double sandstone2_young_modulus_printed = 73.5 * detail::GPa;
+
 /// SPEC.md §2, micro-parameter and target tables (stresses converted to Pa).
 inline constexpr std::array<material, 5> materials = {{
     {.name = "lean_shale", .density = 2400, .emod = 10.5 * detail::GPa, .fric = 0.8, .kratio = 1.5,
@@ -112,7 +121,9 @@ inline constexpr std::array<material, 5> materials = {{
      .width = 38.1e-3, .height = 95.25e-3,
      .targets = {.tensile_strength = {},
                  .ucs = {42.60 * detail::MPa, detail::nan},
-                 .young_modulus = {73.5 * detail::GPa, detail::nan},  // "as printed" in the study
+                 // SPEC prints 73.5 GPa; the target is 7.35 GPa, a decimal-point slip by the
+                 // evidence in docs/calibration.md "Sandstone 2: the E target"
+                 .young_modulus = {sandstone2_young_modulus_target, detail::nan},
                  .poisson_ratio = {0.33, detail::nan},
                  .cohesion = {9.90 * detail::MPa, detail::nan},
                  .friction_angle = {40.28, detail::nan}}},
