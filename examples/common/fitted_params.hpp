@@ -7,7 +7,9 @@
 /// per property target, confirmed, error, tolerance). `--params FILE` overrides (its record is
 /// FILE with .toml replaced by .fit.json, when present); `--params spec` and `--model study`
 /// use the SPEC §2 row; a material with no fitted file uses the SPEC §2 row too. The choice,
-/// the file and the fit record go to summary.json (docs/hydraulic_fracture.md).
+/// the file and the fit record go to summary.json (put_micro_summary; docs/hydraulic_fracture.md).
+/// Used by hydraulic_fracture and hf_isotropic (their --params / --fitted-dir: hf_options.hpp
+/// add_micro_options).
 #pragma once
 #include "json_output.hpp"
 #include "parameter_toml.hpp"
@@ -95,6 +97,15 @@ inline micro_choice choose_micro(std::string_view material, const std::string& p
     }
   }
   return c;
+}
+
+/// The summary.json keys of a choice (hydraulic_fracture, hf_isotropic): micro_parameters_source
+/// (the file, or "SPEC §2 table"), micro_parameters_choice (why) and micro_parameters_fit (the
+/// fit record, null when none).
+inline void put_micro_summary(example_json::json& j, const micro_choice& c) {
+  j["micro_parameters_source"] = c.source;
+  j["micro_parameters_choice"] = c.choice;
+  j["micro_parameters_fit"] = c.fit;
 }
 
 }  // namespace example_params

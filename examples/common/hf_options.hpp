@@ -102,6 +102,17 @@ inline void add_hf_options(CLI::App& app, hf_options& o) {
                  "default, or study: thesis force form, SPEC §2 micro-parameters, SPEC injection convention");
 }
 
+/// Adds --params and --fitted-dir, the micro-parameter choice of every hydraulic-fracturing
+/// example (common/fitted_params.hpp choose_micro): `params` empty = the material's fitted file
+/// in `fitted_dir`, else the SPEC §2 row; "spec" = the SPEC §2 row; otherwise a material.toml.
+inline void add_micro_options(CLI::App& app, std::string& params, std::string& fitted_dir) {
+  app.add_option("--params", params,
+                 "micro-parameters: a material.toml (e.g. calibrate --fit's fitted.toml), or 'spec' for the SPEC §2 row "
+                 "(default: the material's fitted file in --fitted-dir, else the SPEC §2 row)");
+  app.add_option("--fitted-dir", fitted_dir, "folder of the fitted files <material>.toml (+ <material>.fit.json)")
+      ->check(CLI::ExistingDirectory);
+}
+
 /// Writes the parsed options into `p` (hf_params validates them when the experiment is made);
 /// r_min from the resolution and p.sample.side, so call it after the sample geometry is set.
 inline void apply_hf_options(const hf_options& o, hfdem::experiment::hf_params& p) {

@@ -2,10 +2,14 @@
 // hf_isotropic (SPEC.md §4, R3b): breakdown pressure of a mortar specimen (15 cm, 1 cm wellbore)
 // under isotropic stress, one run per (stress, notch set) with hfdem_scenarios/hydraulic_fracture.hpp,
 // and the least-squares line P_b = a + b sigma; the intercept a is the hydraulic-fracturing
-// tensile strength.
+// tensile strength. Micro-parameters as hydraulic_fracture (calibrate, then predict;
+// common/fitted_params.hpp): the mortar's fitted file by default, --params FILE overrides,
+// --params spec and --model study take the SPEC §2 row; summary.json says which
+// (micro_parameters_source, _choice, _fit).
 //
 //   build/examples/hf_isotropic --out DIR [--stresses 0,6.89e6,13.79e6] [--notches 0,45]
 //       [--resolution coarse|spec] [--seed N] [--relaxation w] [--single-notch] [--quiet]
+//       [--params FILE|spec] [--fitted-dir DIR]
 //       [the other options of common/hf_options.hpp] [--overwrite]
 // Exit status, validation, the lock of DIR and --overwrite: docs/failure.md.
 //
@@ -23,6 +27,7 @@
 #include <hfdem/io/pictures.hpp>
 
 #include "exit_codes.hpp"
+#include "fitted_params.hpp"
 #include "hf_guard_margins.hpp"
 #include "hf_options.hpp"
 #include "output_folder.hpp"
@@ -91,17 +96,22 @@ int main(int argc, char** argv) {
   std::string out;
   std::vector<double> stresses{0.0, 6.89e6, 13.79e6}, notches{0.0, 45.0};
   example_hf::hf_options shared;  // options shared with hydraulic_fracture (common/hf_options.hpp)
+  std::string params_file, fitted_dir = example_params::default_fitted_dir();
   bool quiet = false, single = false, overwrite = false;
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--stresses", stresses, "isotropic stresses [Pa]")->delimiter(',');
   app.add_option("--notches", notches, "notch directions [deg] (0: the 0/90 set, 45: the ±45 set)")->delimiter(',');
   example_hf::add_hf_options(app, shared);
+  example_hf::add_micro_options(app, params_file, fitted_dir);
   app.add_flag("--single-notch", single, "one notch line per set (two wings) instead of the pair a, a + 90 deg");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
   if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   try {
     const ex::hf_sample mortar = ex::hf_sample_by_name("mortar");
+    // calibrate, then predict (common/fitted_params.hpp): the mortar's fitted file by default
+    const example_params::micro_choice micro_src =
+        example_params::choose_micro(mortar.material, params_file, fitted_dir, shared.study());
     auto params_of = [&](std::size_t k, double s) {
       ex::hf_params p{.sample = mortar};
       p.sample.name = "mortar_isotropic";
@@ -112,6 +122,8 @@ int main(int argc, char** argv) {
       p.notch_angle_deg = notches[k];
       if (!single) p.extra_notch_angles_deg = {notches[k] + 90.0};   // the pair (SPEC R3b)
       example_hf::apply_hf_options(shared, p);   // after the geometry: R_min follows the side
+      p.micro = micro_src.micro;
+      example_hf::apply_model_preset(shared, p);  // --model study refuses a --params file
       return p;
     };
     // every run's parameters checked, naming the flags, before the first is built
@@ -120,6 +132,8 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < notches.size(); ++k)
       for (double s : stresses) example_hf::validate_hf_params(params_of(k, s), false);
     const example_output::output_folder folder(out, "hf_isotropic", {.overwrite = overwrite});
+    if (!quiet)
+      std::fprintf(stderr, "  micro-parameters: %s (%s)\n", micro_src.choice.c_str(), micro_src.source.c_str());
     json runs = json::array();
     std::vector<double> xs, ys;
     std::vector<std::vector<double>> xn(notches.size()), yn(notches.size());
@@ -169,6 +183,7 @@ int main(int argc, char** argv) {
     j["series"] = std::string("SPEC R3b: mortar, 15 cm, 1 cm wellbore, isotropic stress, open length 4 cm");
     j["resolution"] = shared.resolution;
     j["seed"] = double(shared.seed);
+    example_params::put_micro_summary(j, micro_src);
     j["notch_note"] = single ? std::string("one notch line (two wings) per run: 0 deg stands for the 0/90 pair, 45 for +-45")
                              : std::string("two notch lines (four wings) per run: a and a + 90 deg (0/90, and 45/135 = +-45)");
     j["runs"] = runs;

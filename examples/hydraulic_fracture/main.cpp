@@ -221,11 +221,7 @@ int main(int argc, char** argv) {
                  "scenario's [[fracture_pair]] tables)");
   app.add_option("--rmin", rmin, "smallest radius [m] (overrides --resolution)");
   app.add_option("--aperture", aperture_file, "aperture.toml from calibrate_permeability (default: calibrate in place)");
-  app.add_option("--params", params_file,
-                 "micro-parameters: a material.toml (e.g. calibrate --fit's fitted.toml), or 'spec' for the SPEC §2 row "
-                 "(default: the material's fitted file in --fitted-dir, else the SPEC §2 row)");
-  app.add_option("--fitted-dir", fitted_dir, "folder of the fitted files <material>.toml (+ <material>.fit.json)")
-      ->check(CLI::ExistingDirectory);
+  example_hf::add_micro_options(app, params_file, fitted_dir);
   app.add_option("--fluid-bulk-modulus", kf, "K_f [Pa] (SPEC: 1e9)");
   app.add_option("--injection-compliance", c_inj,
                  "injection-system compliance per metre of thickness [m^3/Pa/m], added to the wellbore's storage (default 0)");
@@ -601,9 +597,7 @@ int main(int argc, char** argv) {
     j["half_closure_force_N"] = hf.aperture_law().base.matrix.half_closure_force;
     j["tension_multiplier"] = hf.aperture_law().base.matrix.tension_multiplier;
     j["aperture_source"] = aperture_file.empty() ? std::string("calibrated in place") : aperture_file;
-    j["micro_parameters_source"] = micro_src.source;
-    j["micro_parameters_choice"] = micro_src.choice;
-    j["micro_parameters_fit"] = micro_src.fit;
+    example_params::put_micro_summary(j, micro_src);
     if (hf.calibration()) j["calibrated_permeability_md"] = hf.calibration()->permeability / lab::millidarcy;
     j["target_permeability_md"] = p.sample.permeability_md;
     j["fluid_bulk_modulus_Pa"] = p.fluid_bulk_modulus;

@@ -24,6 +24,8 @@ import sys
 
 # scenario files with one defect each (tests/examples/scenarios)
 SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
+# the fitted micro-parameters of the source tree (examples/calibrate/fitted)
+FITTED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "calibrate", "fitted")
 
 # (arguments, flag that stderr must name); every row must exit with status 2
 BAD = {
@@ -56,6 +58,10 @@ BAD = {
         (["--aperture", "@unknown_top.toml"], ["unknown_top.toml", "sigma_z"]),
         (["--aperture", "@bad_seed.toml"], ["bad_seed.toml", "seed"]),
         (["--aperture", "@boolean.toml"], ["boolean.toml", "aperture.half_closure_force", "boolean"]),
+        (["--params", "/nonexistent/micro.toml"], "--params"),
+        (["--params", "@micro_typo.toml"], ["micro_typo.toml", "micro.pb_cohh"]),
+        (["--fitted-dir", "/nonexistent/fitted"], "--fitted-dir"),
+        (["--model", "study", "--params", os.path.join(FITTED, "mortar.toml")], ["params", "--model study"]),
         (["--injection-compliance", "1"], "--injection-compliance"),
         (["--injection-compliance", "-1e-12"], "--injection-compliance"),
         (["--restart", "/nonexistent/checkpoint.hfdem"], "/nonexistent/checkpoint.hfdem"),
@@ -75,6 +81,10 @@ BAD = {
         (["--seed", "-1"], "--seed"),
         (["--relaxation", "2"], "--relaxation"),
         (["--resolution", "fine"], "--resolution"),
+        (["--params", "/nonexistent/micro.toml"], "--params"),
+        (["--params", "@micro_typo.toml"], ["micro_typo.toml", "micro.pb_cohh"]),
+        (["--fitted-dir", "/nonexistent/fitted"], "--fitted-dir"),
+        (["--model", "study", "--params", os.path.join(FITTED, "mortar.toml")], ["params", "--model study"]),
     ],
     "rock_specimen": [
         (["--seed", "-1"], "--seed"),
@@ -145,6 +155,7 @@ BAD = {
 # files of the table ("@NAME" in a row is the path of FILES[NAME], written into the work folder)
 FILES = {
     "misspelt.toml": "[aperture]\nresidual_apperture = 3.6e-6\nhalf_closure_force = 72.9\n",
+    "micro_typo.toml": "material = \"mortar\"\n[micro]\npb_cohh = 5e7\n",
     "wrong_type.toml": "[aperture]\nresidual_aperture = \"3.6e-6\"\nhalf_closure_force = 72.9\n",
     "missing.toml": "[aperture]\nhalf_closure_force = 72.9\n",
     "unknown_top.toml": "sigma_z = 1e6\n[aperture]\nresidual_aperture = 3.6e-6\nhalf_closure_force = 72.9\n",

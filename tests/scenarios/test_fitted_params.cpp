@@ -82,3 +82,20 @@ TEST_CASE("--params overrides the fitted file; its fit record is read beside it;
                        doctest::Contains("--params"), hfdem::invalid_parameter);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("summary keys of the micro-parameter choice (hydraulic_fracture and hf_isotropic write the same)") {
+  // the R3b series (hf_isotropic) is mortar: its default is the mortar fit, --params spec the SPEC row
+  const auto fitted = ep::choose_micro(hfdem::experiment::hf_sample_by_name("mortar").material, "", fitted_dir, false);
+  example_json::json j = example_json::json::object();
+  ep::put_micro_summary(j, fitted);
+  CHECK(j["micro_parameters_source"] == fitted_dir + "/mortar.toml");
+  CHECK(j["micro_parameters_choice"] == "fitted");
+  REQUIRE(j["micro_parameters_fit"].is_object());
+  CHECK(j["micro_parameters_fit"]["accepted"] == true);
+  CHECK(j["micro_parameters_fit"]["file"] == fitted_dir + "/mortar.fit.json");
+  example_json::json s = example_json::json::object();
+  ep::put_micro_summary(s, ep::choose_micro("mortar", "spec", fitted_dir, false));
+  CHECK(s["micro_parameters_source"] == "SPEC §2 table");
+  CHECK(s["micro_parameters_choice"] == "spec (--params spec)");
+  CHECK(s["micro_parameters_fit"].is_null());
+}
