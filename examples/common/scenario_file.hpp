@@ -15,11 +15,15 @@
 //               natural fractures, else 0: common/hf_scenario.hpp)
 //   [[fracture]]       x_m, y_m (centre relative to the wellbore centre), angle_deg (trace
 //                      direction from +x), length_m (required unless through), through,
-//                      filling (required), permeability_md
+//                      filling (required), permeability_md (md, or "matrix" = unset: the
+//                      matrix aperture law, docs/natural_fractures.md "Filling permeability")
 //   [[fracture_pair]]  distance_m, length_m, alpha_deg, filling, permeability_md (all required)
 //   [[fracture_set]]   angle_deg, spacing_m, count (integer), offset_m, through, length_m,
 //                      length_law (fixed | uniform | normal | lognormal), length_sd_m,
 //                      random_centre, seed (integer), filling (required), permeability_md
+//   [classifier]       the interaction classifier's thresholds, keys of common/classifier_options.hpp
+//                      (reach_d, link_d, ..., min_cracks (integer), min_line_angle_deg,
+//                      pressure_threshold_Pa); unset keys keep the defaults
 //
 // Float keys accept TOML integers (`t_max_s = 5000`); integer keys refuse floats. Every defect
 // is an hfdem::invalid_parameter naming the file, the key (`fracture[1].length_m`) and the
@@ -31,6 +35,7 @@
 #include <hfdem/core/error.hpp>
 #include <hfdem/lab/filling.hpp>
 
+#include "classifier_options.hpp"
 #include "toml_config.hpp"
 
 #include <algorithm>
@@ -75,7 +80,7 @@ struct scenario_fracture {
   std::optional<double> length_m;
   bool through = false;
   std::string filling;
-  std::optional<double> permeability_md;  ///< unset: the fracture's pipes use the matrix law
+  std::optional<double> permeability_md;  ///< unset (or "matrix" in the file): the fracture's pipes use the matrix law
   bool operator==(const scenario_fracture&) const = default;
 };
 
@@ -111,6 +116,7 @@ struct scenario {
   std::vector<scenario_fracture> fractures;
   std::vector<scenario_fracture_pair> fracture_pairs;
   std::vector<scenario_fracture_set> fracture_sets;
+  example_classifier::threshold_values classifier{};  ///< [classifier]: unset = the default
   bool has_natural_fractures() const { return !fractures.empty() || !fracture_pairs.empty() || !fracture_sets.empty(); }
   bool operator==(const scenario&) const = default;
 };
@@ -222,6 +228,18 @@ struct scenario_reader {
     }
     return v;
   }
+  /// permeability_md of a fracture: a number (0, max] [md], or "matrix" (docs/natural_fractures.md
+  /// "Filling permeability": the fracture's pipes take the matrix aperture law; = unset).
+  std::optional<double> permeability(const toml::table& t, const std::string& prefix) const {
+    const toml::node* n = t.get("permeability_md");
+    if (n && n->is_string()) {
+      if (n->as_string()->get() != "matrix")
+        fail(prefix + "permeability_md", "= '" + n->as_string()->get() + "' is not a permeability; valid: a number in (0, " +
+                                             hfdem::detail::format_value(scenario_max_permeability_md) + "] md or 'matrix'");
+      return std::nullopt;
+    }
+    return number(t, "permeability_md", prefix, 0, scenario_max_permeability_md, true);
+  }
   const toml::table* table(const toml::table& doc, const std::string& key) const {
     const toml::node* n = doc.get(key);
     if (!n) return nullptr;
@@ -253,7 +271,7 @@ inline scenario parse_scenario(std::string_view text, const std::string& file = 
     throw invalid_parameter(os.str());
   }
   const detail::scenario_reader rd{file};
-  rd.only(doc, {"specimen", "stress", "run", "fracture", "fracture_pair", "fracture_set"}, "");
+  rd.only(doc, {"specimen", "stress", "run", "fracture", "fracture_pair", "fracture_set", "classifier"}, "");
   scenario s;
   const double L = scenario_max_length;
   if (const auto* t = rd.table(doc, "specimen")) {
@@ -299,7 +317,7 @@ inline scenario parse_scenario(std::string_view text, const std::string& file = 
     f.through = rd.boolean(t, "through", p).value_or(false);
     if (!f.through && !f.length_m) rd.fail(p + "length_m", "is missing (required unless through = true)");
     f.filling = rd.filling(t, p);
-    f.permeability_md = rd.number(t, "permeability_md", p, 0, scenario_max_permeability_md, true);
+    f.permeability_md = rd.permeability(t, p);
     s.fractures.push_back(f);
   }
   const auto pairs = rd.tables(doc, "fracture_pair");
@@ -337,10 +355,38 @@ inline scenario parse_scenario(std::string_view text, const std::string& file = 
     f.random_centre = rd.boolean(t, "random_centre", p).value_or(false);
     f.seed = std::uint64_t(rd.integer(t, "seed", p, 0, std::numeric_limits<std::int64_t>::max()).value_or(1));
     f.filling = rd.filling(t, p);
-    f.permeability_md = rd.number(t, "permeability_md", p, 0, scenario_max_permeability_md, true);
+    f.permeability_md = rd.permeability(t, p);
     s.fracture_sets.push_back(f);
   }
+  if (const auto* t = rd.table(doc, "classifier")) {
+    const std::string p = "classifier.";
+    std::set<std::string> keys;
+    for (const auto& k : example_classifier::threshold_keys) keys.insert(std::string(k.key));
+    rd.only(*t, keys, p);
+    for (std::size_t k = 0; k < example_classifier::n_thresholds; ++k) {
+      const std::string key(example_classifier::threshold_keys[k].key);
+      if (example_classifier::threshold_keys[k].member) {
+        s.classifier[k] = rd.number(*t, key, p, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+      } else if (const auto v = rd.integer(*t, key, p, 1, 1000000000)) {
+        s.classifier[k] = double(*v);
+      }
+    }
+    try {  // the library's ranges (interaction_fields), named by the file's key
+      (void)example_classifier::apply(s.classifier, [&](std::size_t k) { return p + std::string(example_classifier::threshold_keys[k].key); });
+    } catch (const invalid_parameter& e) {
+      std::string m = e.what();
+      const std::string head = "hfdem: ";
+      if (m.rfind(head, 0) == 0) m = m.substr(head.size());
+      throw invalid_parameter("hfdem: scenario file '" + file + "': " + m);
+    }
+  }
   return s;
+}
+
+/// The classifier thresholds of a scenario (its [classifier] keys over the defaults; checked by
+/// the reader).
+inline analysis::interaction_params classifier_params(const scenario& s) {
+  return example_classifier::apply(s.classifier, [](std::size_t k) { return "classifier." + std::string(example_classifier::threshold_keys[k].key); });
 }
 
 /// Reads a scenario file (invalid_parameter naming `flag` when it cannot be read).
@@ -404,6 +450,13 @@ inline std::string scenario_toml(const scenario& s, std::string_view comment = {
     }
     doc.insert("fracture_set", a);
   }
+  toml::table cl;
+  for (std::size_t k = 0; k < example_classifier::n_thresholds; ++k)
+    if (const auto& v = s.classifier[k]) {
+      if (example_classifier::threshold_keys[k].member) cl.insert(std::string(example_classifier::threshold_keys[k].key), *v);
+      else cl.insert(std::string(example_classifier::threshold_keys[k].key), std::int64_t(*v));
+    }
+  if (!cl.empty()) doc.insert("classifier", cl);
   return example_toml::toml_text(doc, comment);
 }
 

@@ -5,7 +5,8 @@
 //
 //   build/examples/hydraulic_fracture --sample mortar --out DIR [--resolution coarse|spec]
 //       [--scenario FILE.toml] (specimen, stresses, notch and natural fractures, common/scenario_file.hpp;
-//       with natural fractures summary.json gets `wings`, nf_output.hpp)
+//       with natural fractures summary.json gets `wings` and `classifier`, nf_output.hpp)
+//       [--classifier-<key> V] (the interaction classifier's thresholds, common/classifier_options.hpp)
 //       [--aperture DIR/aperture.toml] [--fluid-bulk-modulus Pa] [--mech-steps N] [--seed N]
 //       [--tensile-strength Pa] [--quiet] [--checkpoint-every N|Ts] [--restart DIR/checkpoint.hfdem]
 //       [--stop-after-steps N] [--post-reach-fraction f] [--max-post-reach-fraction f]
@@ -39,7 +40,7 @@
 // specimen.png in the study's style: the injection's matrix cracks red with their counts by mode
 // in the legend, broken natural-fracture fillings (cracks.csv on_joint = 1) green, natural fractures dashed, pressure circles, pressure-time inset) and the VTK series
 // DIR/vtk/*.pvd; with natural fractures also DIR/fractures.csv, DIR/fracture_pressure.csv and
-// DIR/network.png (nf_output.hpp).
+// DIR/network.png (nf_output.hpp) and DIR/classifier_input.json (common/classifier_input_file.hpp).
 #include <CLI/CLI.hpp>
 
 #include <hfdem/analysis/breakdown_criteria.hpp>
@@ -54,6 +55,8 @@
 #include <hfdem/io/simulation_output.hpp>
 
 #include "checkpointing.hpp"
+#include "classifier_input_file.hpp"
+#include "classifier_options.hpp"
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
 #include "hf_guard_margins.hpp"
@@ -249,6 +252,8 @@ int main(int argc, char** argv) {
   app.add_flag("--check", check_only,
                "check every option and the scenario as a run would, then exit (0: valid, 2: not); writes nothing "
                "(sweep validate runs this for every row)");
+  example_classifier::classifier_flags classifier_flags;  // --classifier-* (common/classifier_options.hpp)
+  classifier_flags.add(app);
   if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   try {
     const auto t0 = std::chrono::steady_clock::now();
@@ -281,6 +286,8 @@ int main(int argc, char** argv) {
       if (!scen) scen.emplace();
       scen->fracture_pairs = pairs;
     }
+    // the classifier's thresholds: the scenario's [classifier] table, then the flags given
+    const auto classifier = classifier_flags.apply_to(scen ? hfdem::examples::classifier_params(*scen) : an::interaction_params{});
     ex::hf_params p{.sample = example_cli::with_flag("--sample", [&]() -> const ex::hf_sample& { return ex::hf_sample_by_name(sample); })};
     if (scen) hfdem::examples::apply_scenario_specimen(*scen, p);
     example_hf::apply_hf_options(shared, p);
@@ -641,7 +648,10 @@ int main(int argc, char** argv) {
     // natural fractures (nf_output.hpp): the classifier's wings, the joints' state
     const auto nf_joints = nf.on() ? example_nf::joint_states(hf, nf) : std::vector<ex::nf_joint_state>{};
     if (nf.on()) {
-      const auto wings = example_nf::classify(hf, nf, nf_joints);
+      const auto cin = example_nf::classifier_input(hf, nf, nf_joints);  // saved: nf_lab --classify-only
+      write_json_atomic(out + "/classifier_input.json", example_classifier::input_json(cin));
+      const auto wings = an::classify_interactions(cin, classifier);
+      j["classifier"] = example_classifier::to_json(classifier);
       j["wings"] = example_nf::wings_json(wings);
       j["pressure_rebound_MPa"] = example_nf::rebound_json(wings);
       j["natural_fractures"] = double(nf.traces.size());

@@ -19,6 +19,7 @@
 #include <hfdem/io/csv.hpp>
 #include <hfdem/io/vtk.hpp>
 
+#include "classifier_input_file.hpp"
 #include "json_output.hpp"
 
 #include <cmath>
@@ -171,9 +172,9 @@ inline std::vector<ex::nf_joint_state> joint_states(const ex::hydraulic_fracture
 }
 
 /// The classifier's input from the run (crack log without joint bond breaks, traces, joints,
-/// wellbore pressure series) and its result for both wings.
-inline std::array<an::wing_interaction, 2> classify(const ex::hydraulic_fracture& hf, const nf_run& nf,
-                                                    const std::vector<ex::nf_joint_state>& joints) {
+/// wellbore pressure series); DIR/classifier_input.json holds it (common/classifier_input_file.hpp).
+inline an::interaction_input classifier_input(const ex::hydraulic_fracture& hf, const nf_run& nf,
+                                              const std::vector<ex::nf_joint_state>& joints) {
   an::interaction_input in;
   in.wellbore = hf.centre();
   // the notch is part of the hole (as the experiment's own first-wellbore-crack rule): a wing
@@ -187,45 +188,13 @@ inline std::array<an::wing_interaction, 2> classify(const ex::hydraulic_fracture
   const auto s = hf.pressure_series();
   in.time.assign(s.time.begin(), s.time.end());
   in.pressure.assign(s.pressure.begin(), s.pressure.end());
-  return an::classify_interactions(in);
+  return in;
 }
 
-/// summary.json's `wings` array (file comment).
-inline json wings_json(const std::array<an::wing_interaction, 2>& w) {
-  json a = json::array();
-  for (const auto& r : w) {
-    json e = json::object();
-    e["wing"] = r.wing == 0 ? "plus_x" : "minus_x";
-    e["class"] = an::to_string(r.primary);
-    json also = json::array();
-    for (auto c : r.also) also.push_back(an::to_string(c));
-    e["also"] = also;
-    e["fracture"] = r.fracture >= 0 ? json(r.fracture) : json();
-    e["offset_mm"] = num_or_null(r.offset, 1e3);
-    e["tip"] = r.tip == an::fracture_tip::none ? json() : json(an::to_string(r.tip));
-    e["intersection_time_s"] = num_or_null(r.intersection_time);
-    e["intersection_pressure_MPa"] = num_or_null(r.intersection_pressure, 1e-6);
-    e["reinitiation_time_s"] = num_or_null(r.reinitiation_time);
-    e["reinitiation_pressure_MPa"] = num_or_null(r.reinitiation_pressure, 1e-6);
-    e["pressure_rebound_MPa"] = num_or_null(r.pressure_rebound, 1e-6);
-    e["approach_angle_deg"] = num_or_null(r.approach_angle);
-    e["parallel_length_mm"] = r.parallel_length * 1e3;
-    e["slipped_length_mm"] = r.slipped_length * 1e3;
-    e["opened_length_mm"] = r.opened_length * 1e3;
-    e["debonded_length_mm"] = r.debonded_length * 1e3;
-    e["pressurised_length_mm"] = r.pressurised_length * 1e3;
-    a.push_back(e);
-  }
-  return a;
-}
-
-/// The run's pressure rebound: the larger of the wings' rebounds (null when neither has one).
-inline json rebound_json(const std::array<an::wing_interaction, 2>& w) {
-  double r = std::nan("");
-  for (const auto& x : w)
-    if (std::isfinite(x.pressure_rebound)) r = std::isfinite(r) ? std::max(r, x.pressure_rebound) : x.pressure_rebound;
-  return num_or_null(r, 1e-6);
-}
+// summary.json's `wings` array and the run's pressure rebound (common/classifier_input_file.hpp,
+// shared with nf_lab --classify-only)
+using example_classifier::rebound_json;
+using example_classifier::wings_json;
 
 /// vtk/natural_fractures.vtp: one line (disc centre to disc centre) per natural-fracture joint
 /// contact; cell arrays fracture, bonded (1 intact), bond_broken, slip_m (since the injection

@@ -7,6 +7,7 @@
 // orthogonal pairs of notches).
 //
 //   build/examples/nf_lab --test 1..7|all --out DIR [--scenarios DIR] [--quiet] [--overwrite]
+//       [--classifier-<key> V ...] [--classify-only SAVED_DIR]
 //       [-- further hydraulic_fracture flags, e.g. --resolution spec]
 //
 // Each test runs (child_process.hpp: fork/execv, no shell) `hydraulic_fracture --scenario r4_test<N>.toml --out DIR/test<N>
@@ -17,11 +18,22 @@
 // lists every test run (test, filling, angle_deg, side_m, sigma_h_MPa, wings' classes,
 // breakdown and rebound pressures, picture path, exit status); DIR/nf_lab.csv the same table.
 // Exit status: 0 when every test ran; else the first failing test's status (exit_codes.hpp).
+//
+// --classifier-<key> V (common/classifier_options.hpp) sets an interaction-classifier threshold
+// of every test's run. `nf_lab --classify-only DIR --out OUT [--test ...] [--classifier-<key> V]`
+// simulates nothing: it classifies each DIR/test<N>/classifier_input.json (the input the run
+// classified, common/classifier_input_file.hpp) with the thresholds given and writes
+// OUT/summary.json (tests: [{test, wings, pressure_rebound_MPa, run_classes_equal}], the
+// `classifier` thresholds) and OUT/classes.csv; run_classes_equal says whether every wing's
+// class and `also` equal those in DIR/test<N>/summary.json (expected when the thresholds are
+// the run's).
 #include <CLI/CLI.hpp>
 
 #include <hfdem/io/pictures.hpp>
 
 #include "child_process.hpp"
+#include "classifier_input_file.hpp"
+#include "classifier_options.hpp"
 #include "exit_codes.hpp"
 #include "json_output.hpp"
 #include "output_folder.hpp"
@@ -72,6 +84,60 @@ fs::path default_scenarios_dir() {
 #endif
 }
 
+/// The wings' classes as "class(also+also)" per wing, "plus_x / minus_x" order (the csv's form).
+std::string classes_text(const json& wings) {
+  std::string t;
+  for (const auto& w : wings) {
+    if (!t.empty()) t += " / ";
+    t += w.value("class", std::string("?"));
+    std::string a;
+    for (const auto& x : w.value("also", json::array())) {
+      if (!a.empty()) a.push_back('+');
+      a.append(x.get<std::string>());
+    }
+    if (!a.empty()) t += "(" + a + ")";
+  }
+  return t;
+}
+
+/// --classify-only: the classes of saved runs with the thresholds of `prm` (file comment).
+int classify_only(const std::string& dir, const std::vector<int>& tests, const std::string& out, bool overwrite,
+                  const hfdem::analysis::interaction_params& prm) {
+  std::vector<hfdem::analysis::interaction_input> inputs;  // all read before anything is written
+  for (int k : tests)
+    inputs.push_back(example_classifier::read_input(fs::path(dir) / ("test" + std::to_string(k)) / "classifier_input.json"));
+  const example_output::output_folder folder(out, "nf_lab", {.overwrite = overwrite});
+  json table = json::array();
+  std::ofstream csv(out + "/classes.csv");
+  csv << "test,plus_x_class,plus_x_also,plus_x_offset_mm,minus_x_class,minus_x_also,minus_x_offset_mm,run_classes_equal\n";
+  for (std::size_t n = 0; n < tests.size(); ++n) {
+    const auto w = hfdem::analysis::classify_interactions(inputs[n], prm);
+    const json wings = example_classifier::wings_json(w);
+    const json run = read_json(fs::path(dir) / ("test" + std::to_string(tests[n])) / "summary.json");
+    const bool equal = run.is_object() && run.contains("wings") && classes_text(run["wings"]) == classes_text(wings);
+    table.push_back({{"test", tests[n]}, {"wings", wings}, {"pressure_rebound_MPa", example_classifier::rebound_json(w)},
+                     {"run_classes_equal", equal}});
+    csv << tests[n];
+    for (const auto& r : w) {
+      std::string a;
+      for (auto c : r.also) {
+        if (!a.empty()) a.push_back('+');
+        a.append(hfdem::analysis::to_string(c));
+      }
+      csv << "," << hfdem::analysis::to_string(r.primary) << "," << a << ","
+          << (std::isfinite(r.offset) ? std::to_string(r.offset * 1e3) : std::string());
+    }
+    csv << "," << (equal ? 1 : 0) << "\n";
+  }
+  json j = json::object();
+  j["classify_only"] = dir;
+  j["classifier"] = example_classifier::to_json(prm);
+  j["tests"] = table;
+  example_json::write_json_atomic(folder.draft_summary(), j);
+  folder.commit_summary();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -84,6 +150,11 @@ int main(int argc, char** argv) {
   app.add_option("--scenarios", scen_dir, "folder of r4_test<N>.toml (default: the source tree's examples/scenarios)");
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
+  std::string classify_dir;
+  app.add_option("--classify-only", classify_dir,
+                 "classify the saved runs DIR/test<N> (their classifier_input.json) again; simulates nothing");
+  example_classifier::classifier_flags classifier_flags;  // --classifier-* (common/classifier_options.hpp)
+  classifier_flags.add(app);
   app.add_option("extra", extra, "further hydraulic_fracture flags (after --)");
   if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   try {
@@ -95,6 +166,8 @@ int main(int argc, char** argv) {
     } else {
       throw hfdem::invalid_parameter("hfdem: parameter '--test' = '" + test + "' is not a test; valid: 1, 2, ..., 7, all");
     }
+    const auto classifier = classifier_flags.apply_to();  // checked, naming the flag
+    if (!classify_dir.empty()) return classify_only(classify_dir, tests, out, overwrite, classifier);
     // every scenario read and checked before anything is written
     std::vector<hfdem::examples::scenario> scen;
     for (int k : tests)
@@ -115,6 +188,7 @@ int main(int argc, char** argv) {
       const fs::path file = fs::path(scen_dir) / ("r4_test" + std::to_string(k) + ".toml");
       std::vector<std::string> cmd = {exe.string(), "--scenario", file.string(), "--out", dir, "--no-specimen-tension"};
       if (quiet) cmd.push_back("--quiet");
+      for (const auto& a : classifier_flags.arguments()) cmd.push_back(a);
       cmd.insert(cmd.end(), extra.begin(), extra.end());
       if (!quiet) {
         std::string shown;

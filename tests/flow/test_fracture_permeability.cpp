@@ -83,3 +83,33 @@ TEST_CASE("fracture permeability: the permeameter on a specimen with one fractur
     CHECK(std::abs(r.permeability / kf - 1) < 0.10);
   }
 }
+
+TEST_CASE("fracture permeability: a fracture on the matrix rule (permeability_md unset or \"matrix\") conducts as the matrix") {
+  // The R4 fillings' rule (docs/natural_fractures.md "Filling permeability"): no fracture aperture
+  // for the set (w_f = 0 in per_joint_set), so its pipes keep the base law. The permeameter on the
+  // specimen with that fracture along the flow measures the matrix permeability it measures without it.
+  auto sim = std::make_unique<hfdem::simulation<hfdem::specimen::genesis_model>>();
+  const auto& mat = hfdem::specimen::material_by_name("mortar");
+  const hfdem::specimen::genesis_params g{.width = 0.04, .height = 0.04, .r_min = 0.75e-3, .seed = 3};
+  hfdem::specimen::genesis_report rep;
+  const auto v = hfdem::specimen::generate(*sim, mat, g, rep);
+  hfdem::specimen::install_confinement(*sim, v, 1e6, 1e6, g);
+  const auto box = hfdem::specimen::box_of(*sim, v);
+  const double ym = 0.5 * (box.y0 + box.y1) + 0.137e-3;
+  const auto jr = hfdem::specimen::install_joint_segment(*sim, vec<dim2, double>(box.x0 - 1e-3, ym),
+                                                         vec<dim2, double>(box.x1 + 1e-3, ym),
+                                                         hfdem::specimen::notch_joint_params(mat), 1e-9);
+  REQUIRE(jr.contacts > 10);
+  const double w0 = 0.57e-6;  // the matrix residual aperture of 0.02 md (MODEL.md §8.9 estimate)
+  fl::per_joint_set<fl::constant_aperture>::params lp{.base = {.aperture = w0}};
+  lp.fracture_aperture.assign(sim->joint_sets.size(), 0.0);  // the matrix rule: no w_f for any set
+  const auto r = lab::measure_fracture_permeability<fl::constant_aperture>(*sim, box.x0, box.x1, box.y0, box.y1, lp, jr.set,
+                                                                         w0);
+  CHECK(r.with_fracture.permeability > 0);
+  CHECK(r.with_fracture.permeability == doctest::Approx(r.without_fracture.permeability).epsilon(1e-12));
+  // the same fracture given a permeability of its own is measured above the matrix
+  lp.fracture_aperture[jr.set] = 4 * w0;
+  const auto o = lab::measure_fracture_permeability<fl::constant_aperture>(*sim, box.x0, box.x1, box.y0, box.y1, lp, jr.set,
+                                                                         w0);
+  CHECK(o.with_fracture.permeability > 1.2 * o.without_fracture.permeability);
+}

@@ -199,3 +199,50 @@ TEST_CASE("scenario file: defects name the file and the key") {
   const std::string r = test::message_of([] { (void)examples::read_scenario("/nonexistent/s.toml"); });
   CHECK(r.find("'--scenario'") != std::string::npos);
 }
+
+TEST_CASE("scenario file: [classifier] thresholds read, round-trip and reach the classifier; defects name key and range") {
+  const auto s = examples::parse_scenario("[classifier]\nreach_d = 1.5\nlink_d = 2.5\nmin_cracks = 4\n"
+                                          "min_line_angle_deg = 30\npressure_threshold_Pa = 1e5\n",
+                                          "cl.toml");
+  const auto p = examples::classifier_params(s);
+  CHECK(p.reach == 1.5);
+  CHECK(p.link == 2.5);
+  CHECK(p.min_cracks == 4);
+  CHECK(p.min_line_angle == 30);
+  CHECK(p.pressure_threshold == 1e5);
+  CHECK(p.approach_length == analysis::interaction_params{}.approach_length);  // unset keys keep the default
+  CHECK(examples::parse_scenario(examples::scenario_toml(s)) == s);
+  // without the table: exactly the library's defaults
+  const auto d = examples::classifier_params(examples::parse_scenario("", "empty.toml"));
+  for (std::size_t k = 0; k < example_classifier::n_thresholds; ++k)
+    CHECK(example_classifier::get(d, k) == example_classifier::get(analysis::interaction_params{}, k));
+  // every key of the table is accepted (one per field of interaction_fields)
+  std::string all = "[classifier]\n";
+  for (std::size_t k = 0; k < example_classifier::n_thresholds; ++k) {
+    CHECK(example_classifier::threshold_keys[k].field == analysis::interaction_fields[k].name);
+    all += std::string(example_classifier::threshold_keys[k].key) + " = " +
+           (example_classifier::threshold_keys[k].member ? "9.5" : "9") + "\n";
+  }
+  CHECK(examples::classifier_params(examples::parse_scenario(all)).reach == 9.5);
+  check_error("[classifier]\nreach = 1\n", "classifier.reach", "not a known key");
+  check_error("[classifier]\nreach_d = 0\n", "classifier.reach_d", "= 0 is outside the allowed range (0, inf)");
+  check_error("[classifier]\nreach_d = 2\napproach_length_d = 1.5\n", "classifier.approach_length_d",
+              "= 1.5 is outside the allowed range (reach, inf)");
+  check_error("[classifier]\nmin_cracks = 2.5\n", "classifier.min_cracks", "must be an integer");
+  check_error("[classifier]\nmin_cracks = 0\n", "classifier.min_cracks", "outside the allowed range [1,");
+  check_error("[classifier]\nmin_line_angle_deg = 90\n", "classifier.min_line_angle_deg", "(0, 90)");
+  check_error("[classifier]\nslip_threshold_d = \"small\"\n", "classifier.slip_threshold_d", "must be a number");
+}
+
+TEST_CASE("scenario file: permeability_md = \"matrix\" is the matrix aperture law (= unset); other names are refused") {
+  const auto s = examples::parse_scenario("[[fracture]]\nthrough = true\nfilling = \"cement\"\npermeability_md = \"matrix\"\n"
+                                          "[[fracture_set]]\ncount = 2\nlength_m = 0.02\nfilling = \"cement\"\n"
+                                          "permeability_md = \"matrix\"\n");
+  REQUIRE(s.fractures.size() == 1);
+  CHECK(!s.fractures[0].permeability_md);
+  CHECK(!s.fracture_sets.at(0).permeability_md);
+  CHECK(s == examples::parse_scenario("[[fracture]]\nthrough = true\nfilling = \"cement\"\n"
+                                      "[[fracture_set]]\ncount = 2\nlength_m = 0.02\nfilling = \"cement\"\n"));
+  check_error("[[fracture]]\nthrough = true\nfilling = \"cement\"\npermeability_md = \"glue\"\n",
+              "fracture[0].permeability_md", "not a permeability; valid: a number in (0, 1e+09] md or 'matrix'");
+}

@@ -19,7 +19,9 @@ Runs EXE --scenario FILE ARGS --out DIR/run and checks:
    intersection;
 3. the hydraulic fracture runs along sigma_H across the fractures of the scenario (90 deg,
    a quarter of the side from the wellbore): at least one wing meets a fracture;
-4. vtk/natural_fractures.vtp holds one cell per natural-fracture joint (summary count > 0).
+4. vtk/natural_fractures.vtp holds one cell per natural-fracture joint (summary count > 0);
+5. with --nf-lab NF_LAB: `nf_lab --classify-only` on the saved run reproduces its wings
+   (classify_only below).
 Exit 0 when all holds.
 """
 import bisect
@@ -123,10 +125,51 @@ def main():
     n = int(m.group(1)) if m else -1
     check(s.get("natural_fracture_joints", 0) > 0 and n == s.get("natural_fracture_joints"),
           "natural_fractures.vtp has one line per joint (%d, summary %s)" % (n, s.get("natural_fracture_joints")))
+    if "--nf-lab" in a:
+        classify_only(a[a.index("--nf-lab") + 1], work, out, s)
     if failures:
         print("%d failure(s)" % len(failures))
         return 1
     return 0
+
+
+def classify_only(nf_lab, work, out, s):
+    """5. nf_lab --classify-only on the saved run (its classifier_input.json) gives the run's
+    classes with the run's thresholds (echoed in summary.json `classifier`), and other thresholds
+    are echoed; a bad threshold flag is exit 2 naming the flag and the range."""
+    saved = os.path.join(work, "saved")
+    os.makedirs(saved)
+    os.symlink(os.path.abspath(out), os.path.join(saved, "test1"))
+    check(len(s.get("classifier", {})) == 13, "summary.json echoes the 13 classifier thresholds")
+    check(s.get("classifier", {}).get("reach_d") == 1 and s.get("classifier", {}).get("min_cracks") == 3,
+          "summary.json classifier has the defaults (reach_d 1, min_cracks 3)")
+    same = os.path.join(work, "classify_same")
+    p = subprocess.run([nf_lab, "--classify-only", saved, "--test", "1", "--out", same, "--quiet"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    check(p.returncode == 0, "classify-only exits 0 (got %d): %s" % (p.returncode, p.stderr[-500:]))
+    if p.returncode == 0:
+        with open(os.path.join(same, "summary.json")) as f:
+            c = json.load(f)
+        t = c["tests"][0]
+        check(t["run_classes_equal"], "re-classified classes equal the run's")
+        check(t["wings"] == s["wings"], "re-classified wings entries equal the run's summary.json wings")
+        check(c["classifier"] == s["classifier"], "same thresholds echoed")
+    other = os.path.join(work, "classify_other")
+    p = subprocess.run([nf_lab, "--classify-only", saved, "--test", "1", "--out", other, "--quiet",
+                        "--classifier-reach-d", "2", "--classifier-approach-length-d", "16"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    check(p.returncode == 0, "classify-only with other thresholds exits 0 (got %d)" % p.returncode)
+    if p.returncode == 0:
+        with open(os.path.join(other, "summary.json")) as f:
+            c = json.load(f)
+        check(c["classifier"]["reach_d"] == 2 and c["classifier"]["approach_length_d"] == 16,
+              "other thresholds echoed (reach_d 2, approach_length_d 16)")
+    bad = os.path.join(work, "classify_bad")
+    p = subprocess.run([nf_lab, "--classify-only", saved, "--test", "1", "--out", bad, "--classifier-tip-radius-d", "-1"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    check(p.returncode == 2 and "'--classifier-tip-radius-d' = -1 is outside the allowed range (0, inf)" in p.stderr,
+          "a bad threshold is exit 2 naming the flag and range (got %d: %s)" % (p.returncode, p.stderr[-300:]))
+    check(not os.path.exists(bad), "nothing written for a bad threshold")
 
 
 if __name__ == "__main__":

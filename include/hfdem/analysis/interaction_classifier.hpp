@@ -47,6 +47,7 @@
 #include <hfdem/analysis/fracture_metrics.hpp>
 #include <hfdem/core/crack_log.hpp>
 #include <hfdem/core/error.hpp>
+#include <hfdem/core/param_fields.hpp>
 
 #include <algorithm>
 #include <array>
@@ -55,6 +56,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hfdem::analysis {
@@ -114,7 +116,8 @@ struct interaction_input {
   std::vector<double> pressure;  ///< [Pa]
 };
 
-/// Thresholds of the rules (file comment); lengths in mean particle diameters d.
+/// Thresholds of the rules (file comment); lengths in mean particle diameters d. The ranges
+/// are in interaction_fields (each field named once, core/param_fields.hpp).
 struct interaction_params {
   double reach = 1.0;                ///< a crack this close to a trace has reached it; half-width of the band [d], > 0
   double link = 2.0;                 ///< cracks this close are connected [d], > 0
@@ -130,23 +133,42 @@ struct interaction_params {
   double min_line_angle = 20.0;      ///< smallest angle of a fitted line to the trace that is intersected [deg], (0, 90)
   double pressure_threshold = 0.0;   ///< a pipe above this pressure is pressurised [Pa], finite
 
-  void validate() const {
-    require_positive("reach", reach);
-    require_positive("link", link);
-    if (!(approach_length > reach) || !std::isfinite(approach_length)) throw_invalid("approach_length", approach_length, "(reach, inf)");
-    if (!(reinitiation_band > reach) || !std::isfinite(reinitiation_band))
-      throw_invalid("reinitiation_band", reinitiation_band, "(reach, inf)");
-    require_positive("continuation_length", continuation_length);
-    if (min_cracks < 1) throw_invalid("min_cracks", min_cracks, "[1, inf)");
-    require_positive("offset_threshold", offset_threshold);
-    require_positive("tip_radius", tip_radius);
-    require_positive("parallel_min_length", parallel_min_length);
-    require_positive("slip_threshold", slip_threshold);
-    require_positive("slip_min_length", slip_min_length);
-    require_open("min_line_angle", min_line_angle, 0.0, 90.0);
-    require_finite("pressure_threshold", pressure_threshold);
-  }
+  /// Every field of interaction_fields (the first bad one throws invalid_parameter naming it).
+  void validate() const;
 };
+
+namespace detail {
+/// A threshold that must exceed `reach` (a band wider than the fracture's own band).
+template <auto M>
+constexpr param_field<interaction_params> beyond_reach_field(std::string_view name) {
+  return {name, [](const interaction_params& p, std::string_view n, std::string& out) { append_number(out, n, p.*M); },
+          [](const interaction_params& p, std::string_view n) {
+            if (!(p.*M > p.reach) || !std::isfinite(p.*M)) throw_invalid(n, p.*M, "(reach, inf)");
+          }};
+}
+}  // namespace detail
+
+/// The fields of interaction_params: name, check (the range) and parameter text. Callers that
+/// name a field otherwise (a flag, a file key) call `check` with their own name.
+inline constexpr std::array<param_field<interaction_params>, 13> interaction_fields = {{
+    number_field<interaction_params, &interaction_params::reach, {param_range::positive}>("reach"),
+    number_field<interaction_params, &interaction_params::link, {param_range::positive}>("link"),
+    detail::beyond_reach_field<&interaction_params::approach_length>("approach_length"),
+    detail::beyond_reach_field<&interaction_params::reinitiation_band>("reinitiation_band"),
+    number_field<interaction_params, &interaction_params::continuation_length, {param_range::positive}>("continuation_length"),
+    number_field<interaction_params, &interaction_params::min_cracks, {param_range::at_least, 1}>("min_cracks"),
+    number_field<interaction_params, &interaction_params::offset_threshold, {param_range::positive}>("offset_threshold"),
+    number_field<interaction_params, &interaction_params::tip_radius, {param_range::positive}>("tip_radius"),
+    number_field<interaction_params, &interaction_params::parallel_min_length, {param_range::positive}>("parallel_min_length"),
+    number_field<interaction_params, &interaction_params::slip_threshold, {param_range::positive}>("slip_threshold"),
+    number_field<interaction_params, &interaction_params::slip_min_length, {param_range::positive}>("slip_min_length"),
+    number_field<interaction_params, &interaction_params::min_line_angle, {param_range::open, 0, 90}>("min_line_angle"),
+    number_field<interaction_params, &interaction_params::pressure_threshold, {param_range::finite}>("pressure_threshold"),
+}};
+
+inline void interaction_params::validate() const {
+  validate_fields<interaction_params>(*this, interaction_fields);
+}
 
 /// The result for one wing (lengths [m], times [s], pressures [Pa]; NaN when not defined).
 struct wing_interaction {
