@@ -7,8 +7,8 @@ runs").
 
   classifier_sensitivity.py --nf-lab build/examples/nf_lab --saved DIR --work WORK [--md FILE]
 
-DIR is an `nf_lab --test all` output (DIR/test<N>/classifier_input.json). Prints a markdown
-table: per variant, the wings (tests 1-7, plus_x / minus_x) whose primary class differs from
+DIR is an `nf_lab` output (DIR/test<N>/classifier_input.json; the tests present are used).
+Prints a markdown table: per variant, the wings (plus_x / minus_x) whose primary class differs from
 the defaults, as `test.wing: default -> variant`. min_cracks (3) is varied to 2 and 6 (whole
 numbers); pressure_threshold_Pa (0) only sets the pressurised length, which no class reads,
 and is left out.
@@ -29,18 +29,25 @@ def flag(key):
     return "--classifier-" + key.replace("_", "-")
 
 
-def classify(nf_lab, saved, out, extra):
-    p = subprocess.run([nf_lab, "--classify-only", saved, "--out", out, "--quiet", "--overwrite"] + extra,
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if p.returncode != 0:
-        return None, p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "exit %d" % p.returncode
-    with open(os.path.join(out, "summary.json")) as f:
-        s = json.load(f)
+def saved_tests(saved):
+    """The tests of SAVED that have a classifier_input.json."""
+    return [k for k in range(1, 8) if os.path.exists(os.path.join(saved, "test%d" % k, "classifier_input.json"))]
+
+
+def classify(nf_lab, saved, out, extra, tests):
     cls = {}
-    for t in s["tests"]:
-        for w in t["wings"]:
-            also = "+".join(w["also"])
-            cls[(t["test"], w["wing"])] = w["class"] + ("(" + also + ")" if also else "")
+    for k in tests:
+        o = "%s_test%d" % (out, k)
+        p = subprocess.run([nf_lab, "--classify-only", saved, "--test", str(k), "--out", o, "--quiet", "--overwrite"] +
+                           extra, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if p.returncode != 0:
+            return None, p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "exit %d" % p.returncode
+        with open(os.path.join(o, "summary.json")) as f:
+            s = json.load(f)
+        for t in s["tests"]:
+            for w in t["wings"]:
+                also = "+".join(w["also"])
+                cls[(t["test"], w["wing"])] = w["class"] + ("(" + also + ")" if also else "")
     return cls, None
 
 
@@ -56,7 +63,11 @@ def main():
     ap.add_argument("--md")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
-    base, err = classify(a.nf_lab, a.saved, os.path.join(a.work, "default"), [])
+    tests = saved_tests(a.saved)
+    if not tests:
+        print("no SAVED/test<N>/classifier_input.json in " + a.saved, file=sys.stderr)
+        return 1
+    base, err = classify(a.nf_lab, a.saved, os.path.join(a.work, "default"), [], tests)
     if base is None:
         print("default classification failed: " + err, file=sys.stderr)
         return 1
@@ -67,7 +78,7 @@ def main():
         values = [2, 6] if key == "min_cracks" else [d / 2, d * 2]
         for v in values:
             vs = str(int(v)) if key == "min_cracks" else repr(float(v))
-            cls, err = classify(a.nf_lab, a.saved, os.path.join(a.work, "%s_%s" % (key, vs)), [flag(key), vs])
+            cls, err = classify(a.nf_lab, a.saved, os.path.join(a.work, "%s_%s" % (key, vs)), [flag(key), vs], tests)
             if cls is None:
                 lines.append("| `%s` (%s) | %s | refused: %s |" % (key, d, vs, err))
                 continue

@@ -86,8 +86,9 @@ TEST_CASE("fracture permeability: the permeameter on a specimen with one fractur
 
 TEST_CASE("fracture permeability: a fracture on the matrix rule (permeability_md unset or \"matrix\") conducts as the matrix") {
   // The R4 fillings' rule (docs/natural_fractures.md "Filling permeability"): no fracture aperture
-  // for the set (w_f = 0 in per_joint_set), so its pipes keep the base law. The permeameter on the
-  // specimen with that fracture along the flow measures the matrix permeability it measures without it.
+  // for the set (w_f = 0 in per_joint_set), so its pipes keep the base law. The permeameter
+  // measures the same specimen before the fracture is installed and with it along the flow.
+  using law = fl::per_joint_set<fl::constant_aperture>;
   auto sim = std::make_unique<hfdem::simulation<hfdem::specimen::genesis_model>>();
   const auto& mat = hfdem::specimen::material_by_name("mortar");
   const hfdem::specimen::genesis_params g{.width = 0.04, .height = 0.04, .r_min = 0.75e-3, .seed = 3};
@@ -95,21 +96,25 @@ TEST_CASE("fracture permeability: a fracture on the matrix rule (permeability_md
   const auto v = hfdem::specimen::generate(*sim, mat, g, rep);
   hfdem::specimen::install_confinement(*sim, v, 1e6, 1e6, g);
   const auto box = hfdem::specimen::box_of(*sim, v);
+  const double w0 = 0.57e-6;  // a matrix residual aperture (0.02 md, MODEL.md §8.9 estimate)
+  law::params lp{.base = {.aperture = w0}};
+  const auto before = lab::measure_permeability<law>(*sim, box.x0, box.x1, box.y0, box.y1, lp);
   const double ym = 0.5 * (box.y0 + box.y1) + 0.137e-3;
   const auto jr = hfdem::specimen::install_joint_segment(*sim, vec<dim2, double>(box.x0 - 1e-3, ym),
                                                          vec<dim2, double>(box.x1 + 1e-3, ym),
                                                          hfdem::specimen::notch_joint_params(mat), 1e-9);
   REQUIRE(jr.contacts > 10);
-  const double w0 = 0.57e-6;  // the matrix residual aperture of 0.02 md (MODEL.md §8.9 estimate)
-  fl::per_joint_set<fl::constant_aperture>::params lp{.base = {.aperture = w0}};
   lp.fracture_aperture.assign(sim->joint_sets.size(), 0.0);  // the matrix rule: no w_f for any set
-  const auto r = lab::measure_fracture_permeability<fl::constant_aperture>(*sim, box.x0, box.x1, box.y0, box.y1, lp, jr.set,
-                                                                         w0);
-  CHECK(r.with_fracture.permeability > 0);
-  CHECK(r.with_fracture.permeability == doctest::Approx(r.without_fracture.permeability).epsilon(1e-12));
-  // the same fracture given a permeability of its own is measured above the matrix
+  const auto with = lab::measure_permeability<law>(*sim, box.x0, box.x1, box.y0, box.y1, lp);
+  CAPTURE(before.permeability_md);
+  CAPTURE(with.permeability_md);
+  CHECK(before.permeability > 0);
+  CHECK(with.pipes == before.pipes);
+  CHECK(with.permeability == doctest::Approx(before.permeability).epsilon(1e-9));
+  // the same fracture given a pipe aperture of its own (4 w0) is measured above the matrix
   lp.fracture_aperture[jr.set] = 4 * w0;
   const auto o = lab::measure_fracture_permeability<fl::constant_aperture>(*sim, box.x0, box.x1, box.y0, box.y1, lp, jr.set,
                                                                          w0);
+  CHECK(o.without_fracture.permeability == doctest::Approx(with.permeability).epsilon(1e-12));
   CHECK(o.with_fracture.permeability > 1.2 * o.without_fracture.permeability);
 }

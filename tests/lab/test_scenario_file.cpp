@@ -220,10 +220,13 @@ TEST_CASE("scenario file: [classifier] thresholds read, round-trip and reach the
   std::string all = "[classifier]\n";
   for (std::size_t k = 0; k < example_classifier::n_thresholds; ++k) {
     CHECK(example_classifier::threshold_keys[k].field == analysis::interaction_fields[k].name);
-    all += std::string(example_classifier::threshold_keys[k].key) + " = " +
-           (example_classifier::threshold_keys[k].member ? "9.5" : "9") + "\n";
+    const std::string key(example_classifier::threshold_keys[k].key);
+    all += key + " = " + (key == "reach_d" ? "1.5" : example_classifier::threshold_keys[k].member ? "9.5" : "9") + "\n";
   }
-  CHECK(examples::classifier_params(examples::parse_scenario(all)).reach == 9.5);
+  const auto every = examples::classifier_params(examples::parse_scenario(all));
+  CHECK(every.reach == 1.5);
+  CHECK(every.pressure_threshold == 9.5);
+  CHECK(every.min_cracks == 9);
   check_error("[classifier]\nreach = 1\n", "classifier.reach", "not a known key");
   check_error("[classifier]\nreach_d = 0\n", "classifier.reach_d", "= 0 is outside the allowed range (0, inf)");
   check_error("[classifier]\nreach_d = 2\napproach_length_d = 1.5\n", "classifier.approach_length_d",
