@@ -84,7 +84,7 @@ TEST_CASE("fracture permeability: the permeameter on a specimen with one fractur
   }
 }
 
-TEST_CASE("fracture permeability: a fracture on the matrix rule (permeability_md unset or \"matrix\") conducts as the matrix") {
+TEST_CASE("fracture permeability: a fracture on the matrix rule (permeability_md unset or matrix) conducts as the matrix") {
   // The R4 fillings' rule (docs/natural_fractures.md "Filling permeability"): no fracture aperture
   // for the set (w_f = 0 in per_joint_set), so its pipes keep the base law. The permeameter
   // measures the same specimen before the fracture is installed and with it along the flow.

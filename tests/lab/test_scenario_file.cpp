@@ -200,7 +200,7 @@ TEST_CASE("scenario file: defects name the file and the key") {
   CHECK(r.find("'--scenario'") != std::string::npos);
 }
 
-TEST_CASE("scenario file: [classifier] thresholds read, round-trip and reach the classifier; defects name key and range") {
+TEST_CASE("scenario file: [classifier] thresholds read, round-trip and reach the classifier, and defects name key and range") {
   const auto s = examples::parse_scenario("[classifier]\nreach_d = 1.5\nlink_d = 2.5\nmin_cracks = 4\n"
                                           "min_line_angle_deg = 30\npressure_threshold_Pa = 1e5\n",
                                           "cl.toml");
@@ -237,7 +237,7 @@ TEST_CASE("scenario file: [classifier] thresholds read, round-trip and reach the
   check_error("[classifier]\nslip_threshold_d = \"small\"\n", "classifier.slip_threshold_d", "must be a number");
 }
 
-TEST_CASE("scenario file: permeability_md = \"matrix\" is the matrix aperture law (= unset); other names are refused") {
+TEST_CASE("scenario file: permeability_md = matrix is the matrix aperture law (= unset), other names are refused") {
   const auto s = examples::parse_scenario("[[fracture]]\nthrough = true\nfilling = \"cement\"\npermeability_md = \"matrix\"\n"
                                           "[[fracture_set]]\ncount = 2\nlength_m = 0.02\nfilling = \"cement\"\n"
                                           "permeability_md = \"matrix\"\n");
