@@ -10,7 +10,9 @@
    grid.png is 3 panels in a row, class_counts.csv counts the 6 wings over the 3 values of b.
 2. B: the same sweep, SIGKILLed (the sweep process) once run 1 is done and run 2 has written
    a checkpoint; no hydraulic_fracture of B outlives it (PR_SET_PDEATHSIG); `status` then says
-   1 finished, run 2 interrupted; `run --all` again resumes: run 1 is not recomputed (its
+   1 finished, run 2 interrupted; `collect` on this partial sweep exits 0 with run 1's entry equal
+   to A's, runs 2 and 3 interrupted / pending with their inputs and null outputs (CSV and JSON),
+   and (with matplotlib) a 3-panel grid and class counts of run 1's 2 wings; `run --all` again resumes: run 1 is not recomputed (its
    manifest and summary.json are byte-identical, one attempt), run 2 continues from its own
    checkpoint (a second attempt with --restart), run 3 runs once. B's results.json equals A's
    (but the wall times and attempt counts), and every output file of every run equals A's
@@ -101,6 +103,43 @@ def alive(pid):
         return False
 
 
+def partial_collect(o, B, ra):
+    """`collect` on the killed sweep B (run 1 done, run 2 interrupted, run 3 pending): it reports
+    what finished and marks the rest, so a sweep stopped part way can be read."""
+    e = {k: v for k, v in os.environ.items() if k != "HFDEM_PYTHON"}  # the figures too, with matplotlib
+    p = subprocess.run([o.sweep, "collect", "--out", B], env=e, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    check(p.returncode == 0 and "3 runs (1 done, 0 failed)" in p.stdout,
+          "collect on the killed sweep: exit %d, %s" % (p.returncode, (p.stdout + p.stderr).strip()[-300:]))
+    with open(os.path.join(B, "results.json")) as f:
+        rj = json.load(f)
+    sw = {k: rj["sweep"][k] for k in ("runs", "done", "failed", "running", "interrupted", "pending")}
+    check(sw == {"runs": 3, "done": 1, "failed": 0, "running": 0, "interrupted": 1, "pending": 1},
+          "partial results.json counts 1 done, 1 interrupted, 1 pending: %s" % sw)
+    runs = {r["index"]: r for r in rj["runs"]}
+    check([runs[i]["state"] for i in (1, 2, 3)] == ["done", "interrupted", "pending"], "partial: the runs' states")
+    r1 = dict(runs[1])
+    for k in ("wall_time_s", "attempts"):
+        r1.pop(k, None)
+    check(r1 == ra["runs"][0], "partial: run 1's entry equals the uninterrupted sweep's")
+    check(all(runs[i]["wings"] == [] and runs[i]["breakdown_pressure_MPa"] is None and runs[i]["b_cm"] is not None
+              for i in (2, 3)), "partial: runs 2 and 3 keep their inputs, no wings, null outputs")
+    with open(os.path.join(B, "results.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == 3 and rows[0]["wing1_class"] and rows[0]["breakdown_pressure_MPa"] and
+          [r["state"] for r in rows] == ["done", "interrupted", "pending"] and
+          all(r["wing1_class"] == "" and r["breakdown_pressure_MPa"] == "" for r in rows[1:]),
+          "partial results.csv: 3 rows, outputs of run 1 only")
+    if "figures skipped" not in p.stderr:
+        fig = os.path.join(B, "figures")
+        with open(os.path.join(fig, "grid.png"), "rb") as f:
+            head = f.read(24)
+        check(struct.unpack(">II", head[16:24]) == (960, 340), "partial grid.png: still 3 panels (two of them the runs' states)")
+        with open(os.path.join(fig, "class_counts.csv")) as f:
+            cc = [r for r in csv.DictReader(f) if r["parameter"] == "b_cm"]
+        check(sum(int(r["wings"]) for r in cc) == 2 and {r["value"] for r in cc} == {"1.8"},
+              "partial class_counts.csv: the 2 wings of the done run only")
+
+
 def main():
     ap = argparse.ArgumentParser()
     for k in ("sweep", "exe", "work", "table", "base", "sbatch"):
@@ -167,6 +206,7 @@ def main():
           "status after the kill: 1/3 finished, run 2 interrupted: %s" % st.stdout.strip().replace("\n", " | "))
     m1 = read(os.path.join(B, "runs", "0001", "manifest.json"))
     s1 = read(os.path.join(B, "runs", "0001", "out", "summary.json"))
+    partial_collect(o, B, ra)
     p = sweep(o, *run_args(o, B), "--all", "-j", "1", "--", *hf)
     check(p.returncode == 0, "resumed sweep B ends with status 0 (%d)" % p.returncode)
     check(read(os.path.join(B, "runs", "0001", "manifest.json")) == m1 and
