@@ -24,12 +24,16 @@
 4. Two processes on one index: while one `sweep run --index 1` of folder D runs, a second is
    refused (exit 4, naming the run's lock and "another process") and the first ends with 0;
    `run --index 1` again afterwards says it finished before and recomputes nothing.
+4b. `run --all` on D while another process holds run 2's lock (this script, flock(2)): `status`
+   shows run 2 running, run 2 is skipped and reported, run 3 runs, exit 4; once the lock is
+   free, `run --all` runs run 2 only, and its outputs equal A's.
 5. (--parallel PATH) docs/sweep.md's GNU parallel command over `run --index {}` (-j 2): every
    run's outputs equal A's; the same command again recomputes nothing.
 Exit status 0 when all holds.
 """
 import argparse
 import csv
+import fcntl
 import json
 import os
 import re
@@ -271,6 +275,32 @@ def main():
     check(not os.path.exists(lock), "no lock file left")
     again = sweep(o, *run_args(o, D), "--index", "1", "--", *hf)
     check(again.returncode == 0 and "finished before" in again.stdout, "run --index 1 again: finished before, nothing recomputed")
+
+    # 4b. `run --all` beside another holder of a run's lock (here this script, with flock(2) on the
+    # run's lock file as a sweep process holds it): that run is skipped, the others run, exit 4;
+    # once the lock is free, `run --all` runs the skipped one only
+    os.makedirs(os.path.join(D, "runs", "0002"), exist_ok=True)
+    lock2 = os.path.join(D, "runs", "0002", ".hfdem.lock")
+    fd = os.open(lock2, os.O_RDWR | os.O_CREAT, 0o644)
+    fcntl.flock(fd, fcntl.LOCK_EX)
+    st = sweep(o, "status", "--out", D)
+    check(st.returncode == 0 and "0002 running" in st.stdout, "status: the held run 2 is running: %s" % st.stdout.strip().replace("\n", " | "))
+    loud = [a for a in run_args(o, D) if a != "--quiet"]
+    held = sweep(o, *loud, "--all", "-j", "1", "--", *hf)
+    fcntl.flock(fd, fcntl.LOCK_UN)
+    os.close(fd)
+    os.unlink(lock2)
+    check(held.returncode == 4 and "run 0002 is being run by another process; skipped" in held.stderr,
+          "run --all with run 2 held elsewhere: run 2 skipped, exit 4 (%d)" % held.returncode)
+    check(os.path.exists(os.path.join(D, "runs", "0003", "done")) and not os.path.exists(os.path.join(D, "runs", "0002", "done")) and
+          not os.path.exists(os.path.join(D, "runs", "0002", "manifest.json")),
+          "run 3 done beside the held run 2, which was not started")
+    stamp = [os.path.getmtime(os.path.join(D, "runs", k, "done")) for k in ("0001", "0003")]
+    p = sweep(o, *run_args(o, D), "--all", "-j", "1", "--", *hf)
+    check(p.returncode == 0 and os.path.exists(os.path.join(D, "runs", "0002", "done")) and
+          stamp == [os.path.getmtime(os.path.join(D, "runs", k, "done")) for k in ("0001", "0003")],
+          "run --all once the lock is free: run 2 run, runs 1 and 3 not recomputed (exit %d)" % p.returncode)
+    kr.compare_dirs(os.path.join(A, "runs", "0002", "out"), os.path.join(D, "runs", "0002", "out"))
 
     # 5. the GNU parallel form of docs/sweep.md, twice: the second recomputes nothing
     if o.parallel:
