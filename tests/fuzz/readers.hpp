@@ -5,7 +5,10 @@
 // crash, is a defect: fuzz_one returns false for another exception and the caller aborts.
 #pragma once
 #include <hfdem/io/binary_archive.hpp>
+#include <hfdem/boundary/wall.hpp>
+#include <hfdem/core/random.hpp>
 #include <hfdem/io/checkpoint.hpp>
+#include <hfdem/model/simulation.hpp>
 
 #include "filling_file.hpp"
 #include "parameter_toml.hpp"
@@ -16,8 +19,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hfdem_fuzz {
 
@@ -68,6 +73,8 @@ inline bool checkpoint_reader(const std::uint8_t* data, std::size_t size, const 
       try { (void)r.get<std::uint64_t>(n); } catch (const hfdem::io::checkpoint_error&) {}
       try { (void)r.get_scalar<std::uint32_t>(n); } catch (const hfdem::io::checkpoint_error&) {}
     }
+    static constexpr std::string_view cursor[] = {"flow_steps", "started", "stop", "dt", "volumes"};
+    try { r.expect_fields("hf.cursor", cursor, "fuzz: "); } catch (const hfdem::io::checkpoint_error&) {}
   } catch (const hfdem::io::io_error&) {  // checkpoint_error derives from it
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz: checkpoint reader threw an unnamed error: %s\n", e.what());
@@ -109,15 +116,37 @@ inline bool fuzz_one(reader k, const std::uint8_t* data, std::size_t size, const
   return checkpoint_reader(data, size, scratch);
 }
 
-/// A small valid checkpoint (the seed of the checkpoint corpus, written by the replay driver).
-inline std::vector<unsigned char> seed_checkpoint() {
-  hfdem::io::archive_writer w(hfdem::io::checkpoint_version);
-  w.put_string("run.example", "hydraulic_fracture");
-  w.put_string("run.options", "vtk_every=25");
-  w.put_scalar("run.csv_bytes", std::uint64_t(1234));
-  w.put("sim.position", std::vector<double>{0.0, 1.5, -2.25, 3e-3});
-  w.put_scalar("hf.version", std::uint32_t(4));
-  return w.serialize();
+/// A small real checkpoint (the seed of the checkpoint corpus, corpus/checkpoint/seed.hfdem,
+/// written by `fuzz_replay --write-checkpoint-seed`): io::save_checkpoint of a two-disc bonded
+/// simulation of the default model (its "sim.*" sections and model tag), with named-field groups
+/// as the hydraulic-fracture experiment writes them ("hf.geometry.*", "hf.cursor.*") and a run's
+/// text sections. Written to `path` (and `path`.prev), returned as bytes.
+inline std::vector<unsigned char> seed_checkpoint(const std::string& path) {
+  hfdem::simulation<hfdem::default_policies<hfdem::dim2, double>> sim;
+  sim.settings.contact.contact = {.emod = 1e9, .kratio = 1.5, .fric = 0.5};
+  sim.settings.contact.bond = {.pb_emod = 1e9, .pb_kratio = 1.5, .pb_ten = 5e6, .pb_coh = 10e6, .pb_fa = 30};
+  sim.particles.add({0.0, 0.0}, 1e-3, 2650);
+  sim.particles.add({2e-3, 0.0}, 1e-3, 2650);
+  sim.add_wall(hfdem::boundary::segment<double>({-2e-3, -1e-3}, {4e-3, -1e-3}, "bottom"));
+  hfdem::rng g(1);
+  sim.install_bonds(g, 1e-5);
+  sim.run(3);
+  hfdem::io::save_checkpoint(path, sim, [](hfdem::io::archive_writer& w) {
+    w.put_string("run.example", "hydraulic_fracture");
+    w.put_string("run.options", "vtk_every=25");
+    w.put_scalar("run.csv_bytes", std::uint64_t(1234));
+    w.put_scalar("hf.version", std::uint32_t(6));
+    for (const char* f : {"centre_x", "centre_y", "wellbore_radius", "r_max", "notch_angle", "notch_length",
+                          "wellbore_volume", "dt_ramp", "reached_time"})
+      w.put_scalar(std::string("hf.geometry.") + f, 1.5e-3);
+    w.put_scalar("hf.cursor.flow_steps", std::uint64_t(8));
+    w.put_scalar("hf.cursor.started", std::uint8_t(1));
+    w.put_scalar("hf.cursor.stop", std::uint8_t(0));
+    w.put_scalar("hf.cursor.dt", 2.5e-4);
+    w.put("hf.cursor.volumes", std::vector<double>{1e-9, 2e-9, 3e-9});
+  });
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace hfdem_fuzz

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Deterministic replay of the fuzz corpus (issue 23 item 6), built with the normal compiler so
 // CI runs it without clang: every file of tests/fuzz/corpus/<reader>/ (and, for checkpoints, the
-// valid archive of readers.hpp seed_checkpoint()) goes through its reader, then MUTATIONS deterministic mutations
+// real checkpoint of readers.hpp seed_checkpoint(), written by this build) goes through its reader, then MUTATIONS deterministic mutations
 // of each (byte flips, overwrites with boundary bytes, truncations, duplicated and deleted
 // runs; a fixed-seed generator). Every input must be accepted or refused with the reader's
 // named error (readers.hpp). Exit 0 when all were, 1 otherwise (a crash fails the test too).
 // Corpus folders: toml/ (the examples' TOML files), checkpoint/, table/ (sweep run tables).
 //
 //   fuzz_replay CORPUS_DIR SCRATCH_DIR MUTATIONS
-//   fuzz_replay --write-checkpoint-seed PATH      (writes the seed checkpoint for libFuzzer)
+//   fuzz_replay --write-checkpoint-seed PATH      (writes the seed checkpoint: corpus/checkpoint/seed.hfdem)
 #include "readers.hpp"
 
 #include <algorithm>
@@ -49,8 +49,8 @@ bytes mutate(const bytes& in, std::mt19937_64& g) {
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--write-checkpoint-seed") {  // corpus/checkpoint/seed.hfdem
-    const auto s = hfdem_fuzz::seed_checkpoint();
-    std::ofstream(argv[2], std::ios::binary).write(reinterpret_cast<const char*>(s.data()), std::streamsize(s.size()));
+    (void)hfdem_fuzz::seed_checkpoint(argv[2]);
+    std::filesystem::remove(std::string(argv[2]) + ".prev");
     return 0;
   }
   if (argc != 4) {
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
       seeds.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
     if (kind == hfdem_fuzz::reader::checkpoint) {
-      const auto s = hfdem_fuzz::seed_checkpoint();
+      const auto s = hfdem_fuzz::seed_checkpoint((scratch_dir / "seed.hfdem").string());
       seeds.emplace_back(s.begin(), s.end());
     }
     // each input is kept in SCRATCH_DIR/last_input first: after a crash it is the one to look at

@@ -101,10 +101,30 @@ TEST_CASE("archive: truncated, corrupt, foreign and wrong-version files are refu
   std::string fmt = good;
   fmt[8] = 2;
   refuse(fmt, "container format version 2");
-  refuse(good, "content version 7, expected version 8", 8);
+  refuse(good, "content version 7, this build reads version 8 (written by an older build", 8);
+  refuse(good, "content version 7, this build reads version 6 (written by a newer build)", 6);
   refuse(good + "x", "corrupt");
   CHECK_THROWS_WITH_AS(archive_reader(d / "none.ckp", 7), doctest::Contains("none.ckp"), checkpoint_error);
   CHECK_NOTHROW(archive_reader(path, 7));
+}
+
+TEST_CASE("archive: a group of named fields is refused naming a missing or an extra field") {
+  hfdem_test::scratch_dir d("ckp_fields");
+  const std::string path = d / "fields.ckp";
+  static constexpr std::string_view fields[] = {"x", "y", "z"};
+  auto write = [&](std::initializer_list<const char*> names) {
+    archive_writer w(7);
+    for (const char* n : names) w.put_scalar(std::string("geo.") + n, 1.0);
+    w.put_scalar("geometry", 2.0);  // another group whose name starts alike
+    w.put_scalar("geo", 3.0);
+    w.write(path);
+    return archive_reader(path, 7);
+  };
+  CHECK_NOTHROW(write({"x", "y", "z"}).expect_fields("geo", fields));
+  CHECK_THROWS_WITH_AS(write({"x", "z"}).expect_fields("geo", fields, "rig: "),
+                       doctest::Contains("refused: rig: field 'y' of 'geo' is missing"), checkpoint_error);
+  CHECK_THROWS_WITH_AS(write({"x", "y", "z", "w"}).expect_fields("geo", fields),
+                       doctest::Contains("unknown field 'w' in 'geo'"), checkpoint_error);
 }
 
 TEST_CASE("archive: the previous checkpoint survives until the new one is complete") {

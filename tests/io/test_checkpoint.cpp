@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 #include <hfdem/io/checkpoint.hpp>
 #include <hfdem/model/simulation.hpp>
+#include <hfdem/search/brute_force.hpp>
 
 #include <cstring>
 #include <filesystem>
@@ -39,6 +40,36 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 }  // namespace
+
+// The model tag names the policies, whatever the compiler: it is a compile-time constant.
+static_assert(model_tag<model>() ==
+              "model<dim2, double; contact_law=linear_parallel_bond, joint_law=smooth_joint, wall_law=linear, "
+              "search=verlet_list, integrator=leapfrog, damping=local_damping, timestep=critical_timestep>");
+namespace {
+struct same_policies : default_policies<dim2, double> {};  // another struct, the same composition
+struct linear_contacts : default_policies<dim2, double> { using contact_law = contact::linear<dim2, double>; };
+struct brute_search : default_policies<dim2, double> { using search = hfdem::search::brute_force<dim2, double>; };
+}  // namespace
+static_assert(model_tag<same_policies>() == model_tag<model>());
+static_assert(model_tag<linear_contacts>() != model_tag<model>());  // swapping one slot changes the tag
+static_assert(model_tag<brute_search>() != model_tag<model>());
+static_assert(model_tag<default_policies<dim3, double>>().starts_with("model<dim3, double;"));
+
+TEST_CASE("checkpoint: a model of the same policies reads the file (the tag names policies, not the struct)") {
+  const auto dir = std::filesystem::temp_directory_path() / "hfdem_ckpt_same";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "state.ckp").string();
+  simulation<model> a;
+  build(a);
+  a.run(10);
+  io::save_checkpoint(path, a);
+  simulation<same_policies> b;
+  io::load_checkpoint(path, b);
+  CHECK(b.step_count == a.step_count);
+  CHECK(same_bytes(b.particles.position, a.particles.position));
+  CHECK(io::archive_reader(path, io::checkpoint_version).get_string("sim.model") == model_tag<model>());
+  std::filesystem::remove_all(dir);
+}
 
 TEST_CASE("checkpoint in the middle of a run: the restart is bit-identical") {
   const auto dir = std::filesystem::temp_directory_path() / "hfdem_ckpt_test";
@@ -99,10 +130,24 @@ TEST_CASE("damaged or foreign checkpoints are refused with a clear error") {
     simulation<model> other;
     CHECK_THROWS_AS(io::load_checkpoint(path + ".flip", other), io::checkpoint_error);
   }
-  {  // a different model type
-    struct other_model : default_policies<dim2, double> { using damping = integrate::no_damping; };
+  {  // a model of another composition: refused, naming both tags
+    struct other_model : default_policies<dim2, double> { using contact_law = contact::linear<dim2, double>; };
     simulation<other_model> other;
-    CHECK_THROWS_WITH_AS(io::load_checkpoint(path, other), doctest::Contains("different model"), io::checkpoint_error);
+    const std::string was = model_tag<model>(), is = model_tag<other_model>();
+    CHECK_THROWS_WITH_AS(io::load_checkpoint(path, other), doctest::Contains(("different model, " + was + "; this run is " + is).c_str()),
+                         io::checkpoint_error);
+  }
+  {  // an older content version: refused, saying so
+    io::archive_writer w(io::checkpoint_version - 1);
+    w.put_string("sim.model", model_tag<model>());
+    w.write(path + ".old");
+    simulation<model> other;
+    CHECK_THROWS_WITH_AS(io::load_checkpoint(path + ".old", other),
+                         doctest::Contains(("content version " + std::to_string(io::checkpoint_version - 1) +
+                                           ", this build reads version " + std::to_string(io::checkpoint_version) +
+                                           " (written by an older build")
+                                              .c_str()),
+                         io::checkpoint_error);
   }
   std::filesystem::remove_all(dir);
 }

@@ -8,10 +8,13 @@
 #include <hfdem/contact/linear.hpp>
 #include <hfdem/core/error.hpp>
 
+#include <string_view>
+
 namespace example {
 
 template <hfdem::Dimension D = hfdem::dim2, hfdem::Scalar S = double>
 struct contact_bond {
+  static constexpr std::string_view name() noexcept { return "contact_bond"; }  ///< recorded in checkpoints (model_tag)
   using lin = hfdem::contact::linear<D, S>;
   struct params {
     typename lin::params contact{};  ///< springs and friction of the unbonded contact

@@ -163,6 +163,14 @@ TEST_CASE("undrained split: a hydraulic_fracture checkpoint restarts bit-identic
                                  [](const ex::hydraulic_fracture& h) { return h.flow_steps() == 8; });
   REQUIRE(!done);
   first.save_checkpoint(path);
+  {  // the geometry and the cursor are named fields: an extra one is refused by name
+    const std::string odd = path + ".odd";
+    first.save_checkpoint(odd, [](hfdem::io::archive_writer& w) { w.put_scalar("hf.cursor.spare", 1.0); });
+    ex::hydraulic_fracture other(p);
+    CHECK_THROWS_WITH_AS(other.restore(odd), doctest::Contains("hydraulic_fracture: unknown field 'spare' in 'hf.cursor'"),
+                         hfdem::io::checkpoint_error);
+    std::filesystem::remove(odd);
+  }
   ex::hydraulic_fracture second(p);
   second.restore(path);
   second.inject([](const ex::hydraulic_fracture&, const ex::hf_record&) {});

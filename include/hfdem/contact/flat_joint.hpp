@@ -26,12 +26,14 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <string_view>
 #include <type_traits>
 
 namespace hfdem::contact {
 
 template <Dimension D = dim2, Scalar S = double>
 struct flat_joint {
+  static constexpr std::string_view name() noexcept { return "flat_joint"; }  ///< recorded in checkpoints (model_tag)
   static_assert(std::is_same_v<D, dim2>, "contact::flat_joint: 2D only (elements along the joint segment)");
   using linear_law = linear<D, S>;
   /// Most elements an interface can have (the state holds a fixed array: trivially copyable).

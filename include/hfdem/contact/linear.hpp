@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace hfdem::contact {
 
@@ -50,6 +51,7 @@ template <Dimension D, Scalar S>
 
 template <Dimension D = dim2, Scalar S = double>
 struct linear {
+  static constexpr std::string_view name() noexcept { return "linear"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     S emod = 0;        ///< E_c, particle contact modulus `ba_Ec` [Pa] (rules ball_series, deformability)
     S kratio = 1;      ///< kn/ks `ba_krat` [-]

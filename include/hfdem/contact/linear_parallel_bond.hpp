@@ -6,10 +6,13 @@
 #include <hfdem/contact/linear.hpp>
 #include <hfdem/contact/parallel_bond.hpp>
 
+#include <string_view>
+
 namespace hfdem::contact {
 
 template <Dimension D = dim2, Scalar S = double>
 struct linear_parallel_bond {
+  static constexpr std::string_view name() noexcept { return "linear_parallel_bond"; }  ///< recorded in checkpoints (model_tag)
   using linear_law = linear<D, S>;
   using bond_law = parallel_bond<D, S>;
 

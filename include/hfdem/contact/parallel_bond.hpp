@@ -11,11 +11,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace hfdem::contact {
 
 template <Dimension D = dim2, Scalar S = double>
 struct parallel_bond {
+  static constexpr std::string_view name() noexcept { return "parallel_bond"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     S pb_emod = 0;     ///< bond modulus `pb_Ec` [Pa]
     S pb_kratio = 1;   ///< bond kn/ks `pb_krat` [-]

@@ -10,11 +10,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace hfdem::contact {
 
 template <Dimension D = dim2, Scalar S = double>
 struct smooth_joint {
+  static constexpr std::string_view name() noexcept { return "smooth_joint"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     vec<D, S> joint_normal = vec<D, S>::UnitY();  ///< unit normal n_j, fixed in the global frame
     S sj_kn = 0;        ///< normal stiffness per unit area [Pa/m]

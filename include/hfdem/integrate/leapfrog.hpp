@@ -9,10 +9,12 @@
 
 #include <cmath>
 #include <cstddef>
+#include <string_view>
 
 namespace hfdem::integrate {
 
 struct leapfrog {
+  static constexpr std::string_view name() noexcept { return "leapfrog"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     bool rotation = true;  ///< integrate rotational degrees of freedom
     void validate() const {}

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string_view>
 #include <type_traits>
 
 namespace hfdem::integrate {
@@ -36,6 +37,7 @@ S min_critical_dt(const particle_store<D, S>& ps, std::span<const S> ktr, std::s
 
 /// dt = safety * min_i dt_crit,i, re-estimated every `interval` steps.
 struct critical_timestep {
+  static constexpr std::string_view name() noexcept { return "critical_timestep"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     double safety = 0.8;          ///< safety factor f_s [-], in (0, 1] (MODEL.md §1.4)
     std::uint64_t interval = 50;  ///< steps between estimates
@@ -56,6 +58,7 @@ struct critical_timestep {
 
 /// A step chosen by the user.
 struct fixed_timestep {
+  static constexpr std::string_view name() noexcept { return "fixed_timestep"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     double dt = 1e-7;             ///< [s]
     std::uint64_t interval = 1000000;
@@ -71,6 +74,7 @@ struct fixed_timestep {
 /// Density scaling (MODEL.md §1.5): every particle's inertial mass and moment are set so that its
 /// critical step equals dt/safety; time then has no physical meaning (quasi-static runs only).
 struct density_scaling {
+  static constexpr std::string_view name() noexcept { return "density_scaling"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     double dt = 1.0;              ///< the step every particle is scaled to [s]
     double safety = 0.8;          ///< [-]

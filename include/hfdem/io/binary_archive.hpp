@@ -10,7 +10,8 @@
 /// checkpointing never loses the last good checkpoint. `archive_reader` verifies the whole
 /// file on open and refuses, with a `checkpoint_error` naming the file and the reason, a wrong
 /// magic, an unknown format version, a wrong content version, a truncated file, a checksum
-/// mismatch; `get` refuses a missing section or one whose element type/size differs.
+/// mismatch; `get` refuses a missing section or one whose element type/size differs, and
+/// `expect_fields` a group of named fields ("<group>.<field>") with a missing or an extra field.
 /// The content version is the caller's: bump it whenever the meaning of the sections changes.
 #pragma once
 #include <hfdem/core/error.hpp>
@@ -247,6 +248,23 @@ class archive_reader {
     return std::string(reinterpret_cast<const char*>(bytes_.data() + s.offset), s.nbytes);
   }
 
+  /// \brief Checks a group of named fields, the sections "<group>.<field>": each of `fields`
+  /// must be there and no other "<group>.*" section may be (checkpoint_error naming the first
+  /// missing or extra field; `who` prefixes the reason, e.g. "hydraulic_fracture: ").
+  void expect_fields(std::string_view group, std::span<const std::string_view> fields, std::string_view who = {}) const {
+    const std::string prefix = std::string(group) + ".";
+    for (const auto f : fields)
+      if (!has(prefix + std::string(f)))
+        fail(std::string(who) + "field '" + std::string(f) + "' of '" + std::string(group) + "' is missing");
+    for (const auto& s : sections_) {
+      if (s.name.size() <= prefix.size() || s.name.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string_view f = std::string_view(s.name).substr(prefix.size());
+      bool known = false;
+      for (const auto k : fields) known = known || k == f;
+      if (!known) fail(std::string(who) + "unknown field '" + std::string(f) + "' in '" + std::string(group) + "'");
+    }
+  }
+
  private:
   struct entry {
     std::string name;
@@ -299,7 +317,11 @@ class archive_reader {
     if (stored != detail::fnv1a64(bytes_.data(), n - trailer)) fail("checksum mismatch (file corrupt)");
     content_version_ = read_at<std::uint32_t>(12);
     if (content_version_ != expected)
-      fail("content version " + std::to_string(content_version_) + ", expected version " + std::to_string(expected));
+      fail("content version " + std::to_string(content_version_) + ", this build reads version " +
+           std::to_string(expected) +
+           (content_version_ < expected ? " (written by an older build, whose layout this build does not read: rerun "
+                                          "from the start)"
+                                        : " (written by a newer build)"));
     const auto count = read_at<std::uint64_t>(24);
     std::size_t at = fixed;
     const std::size_t end = n - trailer;

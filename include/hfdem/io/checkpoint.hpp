@@ -7,6 +7,9 @@
 /// `extra` callbacks. A restarted run is bit-identical to an uninterrupted one: the contact
 /// list is rebuilt on the first step after a restart, which changes only force-free
 /// candidate pairs (the timestep estimate counts only loaded contacts and bonds).
+/// The model is identified by its tag ("sim.model", `Sim::model_tag()`, model/policies.hpp
+/// model_tag: the names of its policies), so a file is refused, naming both tags, by a run of
+/// another composition and read by the same composition built with any compiler.
 #pragma once
 #include <hfdem/io/binary_archive.hpp>
 
@@ -14,13 +17,14 @@
 #include <cstring>
 #include <string>
 #include <type_traits>
-#include <typeinfo>
 #include <vector>
 
 namespace hfdem::io {
 
 /// Content version of simulation checkpoints; bump when the layout below changes.
-inline constexpr std::uint32_t checkpoint_version = 3;  // 2: linear::state carries the rolling moment; 3: parallel_bond::state its stiffness
+/// 2: linear::state carries the rolling moment; 3: parallel_bond::state its stiffness;
+/// 4: "sim.model" holds the model tag (model_tag), not a compiler-specific type name.
+inline constexpr std::uint32_t checkpoint_version = 4;
 
 namespace detail {
 /// Plain-data values (contact states, params) as raw bytes.
@@ -84,7 +88,7 @@ void get_contacts(const archive_reader& r, const std::string& p, Arr& a) {
 template <class Sim, class Extra>
 void save_checkpoint(const std::string& path, Sim& sim, Extra&& extra) {
   archive_writer w(checkpoint_version);
-  w.put_string("sim.model", typeid(typename Sim::model).name());
+  w.put_string("sim.model", Sim::model_tag());
   w.put("sim.settings", detail::one_to_bytes(sim.settings));
   auto& ps = sim.particles;
   std::size_t k = 0;
@@ -123,13 +127,14 @@ void save_checkpoint(const std::string& path, Sim& sim) {
 }
 
 /// Restore `sim` from `path`. Throws checkpoint_error for a truncated, corrupt or
-/// wrong-version file, or one written by a different model type. `extra(archive_reader const&)`
-/// reads the caller's sections.
+/// wrong-version file, or one written by a model of another tag (the message names both).
+/// `extra(archive_reader const&)` reads the caller's sections.
 template <class Sim, class Extra>
 void load_checkpoint(const std::string& path, Sim& sim, Extra&& extra) {
   archive_reader r(path, checkpoint_version);
-  if (r.get_string("sim.model") != typeid(typename Sim::model).name())
-    throw checkpoint_error("hfdem: checkpoint '" + path + "' was written by a different model type");
+  if (const std::string was = r.get_string("sim.model"), is = Sim::model_tag(); was != is)
+    throw checkpoint_error("hfdem: checkpoint '" + path + "' refused: it was written by a different model, " + was +
+                           "; this run is " + is);
   typename Sim::settings_type settings;
   detail::one_from_bytes(r.get<unsigned char>("sim.settings"), settings, "sim.settings");
   sim.configure(settings);

@@ -2,6 +2,8 @@
 /// \file The model bundle (STYLE C3, C6): a model is one struct of named policy slots.
 /// default_policies<D, S> fills every slot; derive from it and replace one `using` to swap one
 /// policy. detail::check_model<M>() checks the slots once with one readable message each.
+/// model_tag<M>() names the composition from its policies' names (NamedPolicy): checkpoints
+/// store it (io/checkpoint.hpp), so swapping one policy changes the tag on any compiler.
 #pragma once
 #include <hfdem/contact/concepts.hpp>
 #include <hfdem/contact/linear.hpp>
@@ -13,6 +15,10 @@
 #include <hfdem/integrate/timestep.hpp>
 #include <hfdem/search/concepts.hpp>
 #include <hfdem/search/verlet_list.hpp>
+
+#include <string>
+#include <string_view>
+#include <type_traits>
 
 namespace hfdem {
 
@@ -77,6 +83,63 @@ constexpr bool check_model() {
   }
   return true;
 }
+
+template <class S>
+constexpr std::string_view scalar_name() {
+  if constexpr (std::is_same_v<S, float>) return "float";
+  else if constexpr (std::is_same_v<S, double>) return "double";
+  else if constexpr (std::is_same_v<S, long double>) return "long double";
+  else return "scalar";
+}
 }  // namespace detail
+
+/// \brief The stable name of model M, composed from its slots, e.g.
+/// "model<dim2, double; contact_law=linear_parallel_bond, joint_law=smooth_joint, wall_law=linear,
+/// search=verlet_list, integrator=leapfrog, damping=local_damping, timestep=critical_timestep>".
+/// Two models with the same policies share a tag (their state has the same layout). Every slot's
+/// policy must be a NamedPolicy; each one that is not fails with a message naming the slot.
+template <ModelPolicies M>
+constexpr std::string model_tag() {
+  constexpr bool named = NamedPolicy<typename M::contact_law> && NamedPolicy<typename M::joint_law> &&
+                         NamedPolicy<typename M::wall_law> && NamedPolicy<typename M::search> &&
+                         NamedPolicy<typename M::integrator> && NamedPolicy<typename M::damping> &&
+                         NamedPolicy<typename M::timestep>;
+  static_assert(NamedPolicy<typename M::contact_law>,
+                "hfdem model_tag: model::contact_law needs `static constexpr std::string_view name()` (NamedPolicy)");
+  static_assert(NamedPolicy<typename M::joint_law>,
+                "hfdem model_tag: model::joint_law needs `static constexpr std::string_view name()` (NamedPolicy)");
+  static_assert(NamedPolicy<typename M::wall_law>,
+                "hfdem model_tag: model::wall_law needs `static constexpr std::string_view name()` (NamedPolicy)");
+  static_assert(NamedPolicy<typename M::search>,
+                "hfdem model_tag: model::search needs `static constexpr std::string_view name()` (NamedPolicy)");
+  static_assert(NamedPolicy<typename M::integrator>,
+                "hfdem model_tag: model::integrator needs `static constexpr std::string_view name()` (NamedPolicy)");
+  static_assert(NamedPolicy<typename M::damping>,
+                "hfdem model_tag: model::damping needs `static constexpr std::string_view name()` (NamedPolicy)");
+  static_assert(NamedPolicy<typename M::timestep>,
+                "hfdem model_tag: model::timestep needs `static constexpr std::string_view name()` (NamedPolicy)");
+  if constexpr (named) {
+    std::string t = "model<";
+    t += M::dimension::value == 2 ? "dim2" : "dim3";
+    t += ", ";
+    t += detail::scalar_name<typename M::scalar>();
+    auto slot = [&t](std::string_view key, std::string_view name) {
+      t += key;
+      t += '=';
+      t += name;
+    };
+    slot("; contact_law", M::contact_law::name());
+    slot(", joint_law", M::joint_law::name());
+    slot(", wall_law", M::wall_law::name());
+    slot(", search", M::search::name());
+    slot(", integrator", M::integrator::name());
+    slot(", damping", M::damping::name());
+    slot(", timestep", M::timestep::name());
+    t += '>';
+    return t;
+  } else {
+    return "model<unnamed>";
+  }
+}
 
 }  // namespace hfdem

@@ -31,6 +31,7 @@
 #include <limits>
 #include <span>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace hfdem {
@@ -92,6 +93,9 @@ class simulation {
   std::uint64_t step_count = 0;
   std::uint64_t rebuild_count = 0;  ///< contact-list rebuilds so far (contact indices change at each)
   const S* event_clock = nullptr;  ///< if set, crack times are read from it (fluid clock)
+
+  /// The model's stable name (model_tag, model/policies.hpp): checkpoints store and check it.
+  static constexpr std::string model_tag() { return hfdem::model_tag<M>(); }
 
   simulation() : search_(typename search_type::params{}) { (void)model_ok_; }
   explicit simulation(const settings_type& s) : settings(s), search_(s.search) {

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,7 @@ namespace hfdem::search {
 template <Dimension D, Scalar S = double>
 class brute_force {
  public:
+  static constexpr std::string_view name() noexcept { return "brute_force"; }  ///< recorded in checkpoints (model_tag)
   /// No tunable parameters.
   struct params {
     void validate() const {}

@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <limits>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #ifdef _OPENMP
@@ -50,6 +51,7 @@ inline int max_threads() {
 template <Dimension D, Scalar S = double>
 class cell_list {
  public:
+  static constexpr std::string_view name() noexcept { return "cell_list"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     /// Grid cap: at most max(max_cells_per_particle * N, 64) cells [-], >= 1. Bigger cells
     /// are used when the bounding box would need more (sparse or far-apart particles).

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace hfdem::search {
@@ -27,6 +28,7 @@ namespace hfdem::search {
 template <Dimension D, Scalar S = double>
 class verlet_list {
  public:
+  static constexpr std::string_view name() noexcept { return "verlet_list"; }  ///< recorded in checkpoints (model_tag)
   struct params {
     /// Skin added to the margin at rebuild [m], >= 0. Larger: fewer rebuilds, more pairs.
     double skin = 0.0;

@@ -30,6 +30,7 @@
 #include <hfdem/specimen/wellbore.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -38,6 +39,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <unordered_set>
 #include <utility>
@@ -313,8 +315,9 @@ class basic_hydraulic_fracture {
 
   /// Version of the "hf.*" sections; bump it when their layout or meaning changes.
   /// 2: hf_record::wellbore_void, "hf.void"; 3: "hf.vref"; 4: hf_record::shear_tensile_side;
-  /// 5: the coupling scheme's state in its own "scheme.*" sections, the parameter text from hf_fields
-  static constexpr std::uint32_t checkpoint_version = 5;
+  /// 5: the coupling scheme's state in its own "scheme.*" sections, the parameter text from hf_fields;
+  /// 6: "hf.geometry", "hf.cursor", "hf.report.installed" and "hf.calibration" are named fields
+  static constexpr std::uint32_t checkpoint_version = 6;
 
   /// \brief Writes the whole run (sim, flow, "hf.*") and the caller's sections
   /// (`extra(io::archive_writer&)`, names not starting with "sim.", "flow." or "hf.") to `path`
@@ -347,7 +350,8 @@ class basic_hydraulic_fracture {
       const auto ver = r.get_scalar<std::uint32_t>("hf.version");
       if (ver != checkpoint_version)
         refuse(r, "hf sections have version " + std::to_string(ver) + ", this build reads version " +
-                      std::to_string(checkpoint_version));
+                      std::to_string(checkpoint_version) +
+                      (ver < checkpoint_version ? " (written by an older build: rerun from the start)" : ""));
       const std::string was = r.get_string("hf.params");
       if (was != params_text())
         refuse(r, "written with other experiment parameters (" + io::describe_option_differences(was, params_text()) +
@@ -485,20 +489,38 @@ class basic_hydraulic_fracture {
   [[noreturn]] static void refuse(const io::archive_reader& r, const std::string& why) {
     throw io::checkpoint_error("hfdem: checkpoint '" + r.path() + "' refused: hydraulic_fracture: " + why);
   }
+  // The named-field groups of the "hf.*" sections ("<group>.<field>", one section per field):
+  // load_state() refuses a file with a missing or an extra field, naming it.
+  static constexpr std::string_view geometry_fields[] = {"centre_x",     "centre_y", "wellbore_radius",
+                                                         "r_max",        "notch_angle", "notch_length",
+                                                         "wellbore_volume", "dt_ramp", "reached_time"};
+  static constexpr std::string_view cursor_fields[] = {"flow_steps", "started", "finished", "stop", "dt",
+                                                       "t_cap",      "volumes", "record",   "box"};
+  static constexpr std::string_view installed_fields[] = {"sigma_x", "sigma_y"};
+  static constexpr std::string_view calibration_fields[] = {"permeability", "relative_error", "converged"};
+  // geometry_fields in order, as pointers into *this (const or not)
+  template <class Self>
+  static auto geometry_values(Self& s) {
+    return std::array{&s.centre_.x, &s.centre_.y, &s.r_w_, &s.r_max_, &s.notch_angle_, &s.notch_length_,
+                      &s.last_vw_, &s.dt_ramp_, &s.reached_time_};
+  }
   void save_state(io::archive_writer& w) const {
     w.put_scalar("hf.version", checkpoint_version);
     w.put_string("hf.params", params_text());
     w.put_scalar("hf.vessel", vessel_);
     w.put_scalar("hf.report.genesis", spec_rep_.genesis);
     w.put_scalar("hf.report.confinement", spec_rep_.confinement);
-    w.put("hf.report.installed", std::vector<double>{spec_rep_.sigma_x, spec_rep_.sigma_y});
+    w.put_scalar("hf.report.installed.sigma_x", spec_rep_.sigma_x);
+    w.put_scalar("hf.report.installed.sigma_y", spec_rep_.sigma_y);
     w.put_scalar("hf.report.wellbore", well_rep_);
     w.put_scalar("hf.report.notch", notch_rep_);
     w.put_scalar("hf.report.settle", settle_);
     w.put_scalar("hf.calibrated", std::uint8_t(calibration_.has_value()));
-    if (calibration_)
-      w.put("hf.calibration", std::vector<double>{calibration_->permeability, calibration_->relative_error,
-                                                   calibration_->converged ? 1.0 : 0.0});
+    if (calibration_) {
+      w.put_scalar("hf.calibration.permeability", calibration_->permeability);
+      w.put_scalar("hf.calibration.relative_error", calibration_->relative_error);
+      w.put_scalar("hf.calibration.converged", std::uint8_t(calibration_->converged ? 1 : 0));
+    }
     w.put_scalar("hf.law", law_.base);
     w.put("hf.law.fracture_aperture", law_.fracture_aperture);
     w.put_scalar("hf.law.tension_multiplier", law_.tension_multiplier);
@@ -507,12 +529,17 @@ class basic_hydraulic_fracture {
     w.put("hf.wellbore_ids", ids);
     w.put("hf.wellbore_pipes", std::vector<std::uint64_t>(wb_pipes_.begin(), wb_pipes_.end()));
     w.put("hf.records", records_);
-    w.put("hf.geometry", std::vector<double>{centre_.x, centre_.y, r_w_, r_max_, notch_angle_, notch_length_, last_vw_,
-                                             dt_ramp_, reached_time_});
+    const auto geo = geometry_values(*this);
+    for (std::size_t k = 0; k < geo.size(); ++k)
+      w.put_scalar("hf.geometry." + std::string(geometry_fields[k]), *geo[k]);
     w.put_scalar("hf.first_wellbore_crack", std::uint64_t(first_wb_crack_));
     const auto& c = cursor_;
-    w.put("hf.cursor", std::vector<std::uint64_t>{c.n, c.started, c.finished, std::uint64_t(c.stop)});
-    w.put("hf.cursor.values", std::vector<double>{c.dt, c.t_cap});
+    w.put_scalar("hf.cursor.flow_steps", c.n);
+    w.put_scalar("hf.cursor.started", std::uint8_t(c.started ? 1 : 0));
+    w.put_scalar("hf.cursor.finished", std::uint8_t(c.finished ? 1 : 0));
+    w.put_scalar("hf.cursor.stop", std::uint8_t(c.stop));
+    w.put_scalar("hf.cursor.dt", c.dt);
+    w.put_scalar("hf.cursor.t_cap", c.t_cap);
     w.put("hf.cursor.volumes", c.vol_old);
     w.put_scalar("hf.cursor.record", c.rec);
     w.put_scalar("hf.cursor.box", c.box0);
@@ -521,18 +548,19 @@ class basic_hydraulic_fracture {
     vessel_ = r.get_scalar<specimen::rectangle_vessel>("hf.vessel");
     spec_rep_.genesis = r.get_scalar<specimen::genesis_report>("hf.report.genesis");
     spec_rep_.confinement = r.get_scalar<specimen::stage_report>("hf.report.confinement");
-    const auto inst = r.get<double>("hf.report.installed");
+    r.expect_fields("hf.report.installed", installed_fields, "hydraulic_fracture: ");
+    spec_rep_.sigma_x = r.get_scalar<double>("hf.report.installed.sigma_x");
+    spec_rep_.sigma_y = r.get_scalar<double>("hf.report.installed.sigma_y");
     well_rep_ = r.get_scalar<specimen::wellbore_report>("hf.report.wellbore");
     notch_rep_ = r.get_scalar<specimen::joint_report>("hf.report.notch");
     settle_ = r.get_scalar<specimen::stage_report>("hf.report.settle");
     calibration_.reset();
     if (r.get_scalar<std::uint8_t>("hf.calibrated") != 0) {
-      const auto cv = r.get<double>("hf.calibration");
-      if (cv.size() != 3) refuse(r, "bad 'hf.calibration'");
+      r.expect_fields("hf.calibration", calibration_fields, "hydraulic_fracture: ");
       calibration_ = lab::aperture_calibration{};  // the calibration runs themselves are not kept
-      calibration_->permeability = cv[0];
-      calibration_->relative_error = cv[1];
-      calibration_->converged = cv[2] != 0;
+      calibration_->permeability = r.get_scalar<double>("hf.calibration.permeability");
+      calibration_->relative_error = r.get_scalar<double>("hf.calibration.relative_error");
+      calibration_->converged = r.get_scalar<std::uint8_t>("hf.calibration.converged") != 0;
     }
     law_.base = r.get_scalar<decltype(law_.base)>("hf.law");
     law_.fracture_aperture.clear();
@@ -547,36 +575,29 @@ class basic_hydraulic_fracture {
     wb_pipes_.clear();
     for (auto k : r.get<std::uint64_t>("hf.wellbore_pipes")) wb_pipes_.push_back(std::size_t(k));
     records_ = r.get<hf_record>("hf.records");
-    const auto geo = r.get<double>("hf.geometry");
+    r.expect_fields("hf.geometry", geometry_fields, "hydraulic_fracture: ");
+    const auto geo = geometry_values(*this);
+    for (std::size_t k = 0; k < geo.size(); ++k)
+      *geo[k] = r.get_scalar<double>("hf.geometry." + std::string(geometry_fields[k]));
     first_wb_crack_ = std::size_t(r.get_scalar<std::uint64_t>("hf.first_wellbore_crack"));
-    const auto cn = r.get<std::uint64_t>("hf.cursor");
-    const auto cv = r.get<double>("hf.cursor.values");
+    r.expect_fields("hf.cursor", cursor_fields, "hydraulic_fracture: ");
+    cursor_.n = r.get_scalar<std::uint64_t>("hf.cursor.flow_steps");
+    cursor_.started = r.get_scalar<std::uint8_t>("hf.cursor.started") != 0;
+    cursor_.finished = r.get_scalar<std::uint8_t>("hf.cursor.finished") != 0;
+    const auto stop = r.get_scalar<std::uint8_t>("hf.cursor.stop");
+    if (stop > std::uint8_t(hf_stop::flow_step_cap)) refuse(r, "bad 'hf.cursor.stop' " + std::to_string(stop));
+    cursor_.stop = hf_stop(stop);
+    cursor_.dt = r.get_scalar<double>("hf.cursor.dt");
+    cursor_.t_cap = r.get_scalar<double>("hf.cursor.t_cap");
     cursor_.vol_old = r.get<double>("hf.cursor.volumes");
     cursor_.rec = r.get_scalar<hf_record>("hf.cursor.record");
     cursor_.box0 = r.get_scalar<specimen::vessel_box>("hf.cursor.box");
     const auto& net = flow_->network();
-    if (inst.size() != 2 || geo.size() != 9 || cn.size() != 4 || cn[3] > std::uint64_t(hf_stop::flow_step_cap) ||
-        cv.size() != 2 ||
-        cursor_.vol_old.size() != (cn[1] ? net.num_domains() : 0))
-      refuse(r, "hf sections have inconsistent lengths");
+    if (cursor_.vol_old.size() != (cursor_.started ? net.num_domains() : 0))
+      refuse(r, "'hf.cursor.volumes' holds " + std::to_string(cursor_.vol_old.size()) + " domain volumes, the network has " +
+                    std::to_string(cursor_.started ? net.num_domains() : 0));
     for (auto k : wb_pipes_)
       if (k >= net.num_pipes()) refuse(r, "bad 'hf.wellbore_pipes'");
-    spec_rep_.sigma_x = inst[0];
-    spec_rep_.sigma_y = inst[1];
-    centre_ = {geo[0], geo[1]};
-    r_w_ = geo[2];
-    r_max_ = geo[3];
-    notch_angle_ = geo[4];
-    notch_length_ = geo[5];
-    last_vw_ = geo[6];
-    dt_ramp_ = geo[7];
-    reached_time_ = geo[8];
-    cursor_.n = cn[0];
-    cursor_.started = cn[1] != 0;
-    cursor_.finished = cn[2] != 0;
-    cursor_.stop = hf_stop(cn[3]);
-    cursor_.dt = cv[0];
-    cursor_.t_cap = cv[1];
   }
 
   void count_cracks(hf_record& rec) const {
