@@ -42,13 +42,14 @@
 /// per-domain lists are stored as (begin, length) slices, so the shrinking part is rewritten in
 /// place and the new lists are appended (no re-packing of the other domains).
 ///
-/// Length (over 600 lines): construction, volumes and the face split all work on one half-edge
-/// structure and its (begin, length) slices; the split must keep every invariant the
-/// construction sets up, so the three stay together.
+/// The vocabulary types are in flow/network_types.hpp; the definitions of the construction
+/// (flow/network_construction.hpp) and of the face split (flow/network_face_split.hpp) are
+/// members of this class declared here and defined there, included at the end of this header.
 #pragma once
 #include <hfdem/core/error.hpp>
 #include <hfdem/core/scalar.hpp>
 #include <hfdem/flow/edge_directions.hpp>
+#include <hfdem/flow/network_types.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -63,145 +64,6 @@
 #include <vector>
 
 namespace hfdem::flow {
-
-/// "No such index" (no wellbore, a face outside every domain, ...).
-inline constexpr std::size_t no_index = std::numeric_limits<std::size_t>::max();
-/// Classifier result: the outer-face edge is sealed, it carries no pipe.
-inline constexpr int closed_boundary = -1;
-
-/// One contact edge of the graph: the two disc indices (any order, i != j).
-struct edge {
-  std::size_t i = 0;
-  std::size_t j = 0;
-};
-
-/// What a boundary classifier sees for an edge on an outer face.
-template <Scalar S = double>
-struct boundary_edge {
-  std::size_t edge = 0;      ///< index into the constructor's edge list
-  std::size_t i = 0, j = 0;  ///< its discs
-  vec<dim2, S> midpoint;     ///< midpoint of the centre segment [m]
-  vec<dim2, S> box_lo;       ///< bounding box of all disc centres that have edges [m]
-  vec<dim2, S> box_hi;
-};
-
-/// Default classifier: every outer-face pipe drains into reservoir 0 (thesis R3).
-struct single_reservoir {
-  template <class E> int operator()(const E&) const { return 0; }
-};
-
-/// Classifier sealing the whole outer boundary (impermeable specimen).
-struct sealed_boundary {
-  template <class E> int operator()(const E&) const { return closed_boundary; }
-};
-
-/// Classifier by side of the bounding box nearest to the edge midpoint (SPEC R2 linear flow:
-/// left reservoir, right reservoir, top and bottom closed). Each field is a reservoir id or
-/// closed_boundary.
-struct by_side {
-  int left = 0;
-  int right = 1;
-  int bottom = closed_boundary;
-  int top = closed_boundary;
-  template <class E> int operator()(const E& e) const {
-    const auto dl = e.midpoint.x() - e.box_lo.x(), dr = e.box_hi.x() - e.midpoint.x();
-    const auto db = e.midpoint.y() - e.box_lo.y(), dt = e.box_hi.y() - e.midpoint.y();
-    const auto m = std::min(std::min(dl, dr), std::min(db, dt));
-    if (m == dl) return left;
-    if (m == dr) return right;
-    if (m == db) return bottom;
-    return top;
-  }
-};
-
-/// Construction options of a domain_network.
-template <Scalar S = double>
-struct network_params {
-  S thickness = 1;                 ///< out-of-plane depth t [m] (MODEL.md §0), > 0
-  S min_volume_fraction = 0.01;    ///< V_min as a fraction of the initial mean domain volume [-], in [0, 1]
-  std::optional<vec<dim2, S>> wellbore_point{};  ///< a point inside the hole [m]; none = no wellbore
-  void validate() const {
-    require_positive("thickness", double(thickness));
-    require_closed("min_volume_fraction", double(min_volume_fraction), 0.0, 1.0);
-    if (wellbore_point) {
-      require_finite("wellbore_point.x", double(wellbore_point->x()));
-      require_finite("wellbore_point.y", double(wellbore_point->y()));
-    }
-  }
-};
-
-/// What a face of the contact graph is.
-enum class face_kind : std::uint8_t {
-  interior,      ///< a pore domain
-  island_outer,  ///< outer face of an island component, part of the domain containing it
-  outer          ///< outer face of a specimen component (the boundary)
-};
-
-/// One pipe: an edge between domain a and domain b, or between domain a and reservoir b.
-struct network_pipe {
-  std::size_t edge = 0;       ///< index into the edge list (edges())
-  std::size_t i = 0, j = 0;   ///< the two discs of the edge
-  std::size_t a = 0;          ///< first domain (positive flow = out of a)
-  std::size_t b = 0;          ///< second domain, or reservoir id when to_reservoir
-  bool to_reservoir = false;  ///< b is a boundary reservoir
-};
-
-/// A chord split of an interior face by a new edge (i, j), as found by
-/// domain_network::find_face_split() and applied by split_face() (file comment).
-struct face_split {
-  std::size_t i = 0, j = 0;        ///< discs of the new edge
-  std::size_t face = 0;            ///< the interior face it cuts
-  std::size_t at_i = 0, at_j = 0;  ///< positions of i and j in that face's cycle
-  std::vector<std::size_t> moved_faces;     ///< island outer faces that go to the new domain
-  std::vector<std::size_t> moved_floaters;  ///< floaters that go to the new domain
-  bool wellbore_moves = false;     ///< the wellbore point lies in the new part (face was the wellbore's)
-};
-
-namespace detail {
-
-template <Scalar S>
-inline S cross2(const vec<dim2, S>& a, const vec<dim2, S>& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-/// Angle of the face at v between the forward side v->w and the backward side v->u, measured
-/// counter-clockwise from (w - v) to (u - v), in (0, 2 pi]; 2 pi when u == w (dangling end).
-template <Scalar S>
-inline S face_angle(const vec<dim2, S>& u, const vec<dim2, S>& v, const vec<dim2, S>& w) {
-  const vec<dim2, S> a = u - v, b = w - v;
-  S alpha = std::atan2(cross2(b, a), b.dot(a));
-  if (alpha <= S(0)) alpha += S(2 * pi);
-  return alpha;
-}
-
-/// Does direction dir from v point into the face's angle at v (strictly between the forward
-/// side v->w and the backward side v->u, counter-clockwise from v->w)?
-template <Scalar S>
-inline bool in_wedge(const vec<dim2, S>& u, const vec<dim2, S>& v, const vec<dim2, S>& w, const vec<dim2, S>& dir) {
-  const S alpha = face_angle<S>(u, v, w);
-  const vec<dim2, S> b = w - v;
-  S beta = std::atan2(cross2(b, dir), b.dot(dir));
-  if (beta < S(0)) beta += S(2 * pi);
-  return beta > S(0) && beta < alpha;
-}
-
-/// Crossing-number point-in-polygon test of a closed vertex cycle; back-and-forth (dangling)
-/// segments cross twice and cancel.
-template <Scalar S>
-inline bool cycle_contains(std::span<const std::size_t> cyc, std::span<const vec<dim2, S>> x,
-                           const vec<dim2, S>& p) {
-  bool in = false;
-  const std::size_t n = cyc.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto& a = x[cyc[k]];
-    const auto& b = x[cyc[(k + 1) % n]];
-    if ((a.y() > p.y()) != (b.y() > p.y())) {
-      const S xc = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-      if (p.x() < xc) in = !in;
-    }
-  }
-  return in;
-}
-
-}  // namespace detail
 
 template <Scalar S = double>
 class domain_network {
@@ -358,203 +220,13 @@ class domain_network {
   /// the current centres x; nullopt when it does not: an existing edge, a disc without edges
   /// (a floater: no face changes), discs of another component or of the outer face, or a
   /// segment that does not lie inside one face at both ends. No state changes.
-  std::optional<face_split> find_face_split(std::size_t i, std::size_t j, std::span<const vec2> x) const {
-    if (x.size() != num_discs_ || i >= num_discs_ || j >= num_discs_ || i == j) return std::nullopt;
-    if (degree_[i] == 0 || degree_[j] == 0) return std::nullopt;
-    const vec2 dir = x[j] - x[i];
-    std::size_t face = no_index, at_i = no_index;
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
-      const edge& ed = edges_[e];
-      if ((ed.i == i && ed.j == j) || (ed.i == j && ed.j == i)) return std::nullopt;  // already an edge
-      if (ed.i != i && ed.j != i) continue;
-      if (face != no_index) continue;  // keep scanning for a duplicate
-      const std::size_t h = ed.i == i ? 2 * e : 2 * e + 1;  // half-edge leaving i
-      const std::size_t f = he_face_[h];
-      const auto c = face_cycle(f);
-      const auto hs = face_halfedges(f);
-      const std::size_t n = c.size();
-      for (std::size_t k = 0; k < n; ++k) {
-        if (hs[k] != h) continue;
-        if (detail::in_wedge<S>(x[c[k == 0 ? n - 1 : k - 1]], x[i], x[c[k + 1 == n ? 0 : k + 1]], dir)) {
-          face = f;
-          at_i = k;
-        }
-        break;
-      }
-    }
-    if (face == no_index || face_kind_[face] != face_kind::interior) return std::nullopt;
-    const auto c = face_cycle(face);
-    const std::size_t n = c.size();
-    std::size_t at_j = no_index;
-    for (std::size_t k = 0; k < n && at_j == no_index; ++k)
-      if (c[k] == j && detail::in_wedge<S>(x[c[k == 0 ? n - 1 : k - 1]], x[j], x[c[k + 1 == n ? 0 : k + 1]], -dir))
-        at_j = k;
-    if (at_j == no_index) return std::nullopt;
-    // both parts must be proper polygons (a crossing, non-planar segment fails here)
-    const auto part_area = [&](std::size_t from, std::size_t to) {
-      S a = 0;
-      const vec2 o = x[c[from]];
-      for (std::size_t k = from; k != to; k = (k + 1) % n) a += detail::cross2<S>(x[c[k]] - o, x[c[(k + 1) % n]] - o);
-      return a / S(2);
-    };
-    if (!(part_area(at_i, at_j) > S(0)) || !(part_area(at_j, at_i) > S(0))) return std::nullopt;
-    face_split rec;
-    rec.i = i;
-    rec.j = j;
-    rec.face = face;
-    rec.at_i = at_i;
-    rec.at_j = at_j;
-    const auto in_new_part = [&](const vec2& p) {   // crossing number over the cycle j .. i, closed
-      bool in = false;
-      for (std::size_t k = at_j;; k = (k + 1) % n) {
-        const std::size_t k1 = k == at_i ? at_j : (k + 1) % n;
-        const vec2& a = x[c[k]];
-        const vec2& b = x[c[k1]];
-        if ((a.y() > p.y()) != (b.y() > p.y())) {
-          const S xc = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-          if (p.x() < xc) in = !in;
-        }
-        if (k == at_i) break;
-      }
-      return in;
-    };
-    const std::size_t d = face_domain_[face];
-    const auto fs = domain_faces(d);
-    for (std::size_t m = 1; m < fs.size(); ++m)
-      if (in_new_part(x[face_cycle(fs[m])[0]])) rec.moved_faces.push_back(fs[m]);
-    for (std::size_t q : domain_floaters(d))
-      if (in_new_part(x[q])) rec.moved_floaters.push_back(q);
-    rec.wellbore_moves = wellbore_ == d && params_.wellbore_point && in_new_part(*params_.wellbore_point);
-    return rec;
-  }
+  std::optional<face_split> find_face_split(std::size_t i, std::size_t j, std::span<const vec2> x) const;
 
   /// \brief Applies a face_split (file comment); returns the new domain's index. Topology only
   /// (no positions), so a recorded split replays exactly. Volumes of the two domains are stale
   /// until the next update_volumes() / update_volume(). Throws invalid_parameter when the
   /// record does not fit the network.
-  std::size_t split_face(const face_split& rec) {
-    check_split(rec);
-    const std::size_t f = rec.face, d = face_domain_[f], n = face_len_[f];
-    const std::size_t e = edges_.size();
-    edges_.push_back(edge{rec.i, rec.j});
-    he_face_.push_back(no_index);
-    he_face_.push_back(no_index);
-    edge_pipe_.push_back(no_index);
-    ++degree_[rec.i];
-    ++degree_[rec.j];
-    const std::vector<std::size_t> cv(face_cycle(f).begin(), face_cycle(f).end());
-    const std::vector<std::size_t> ch(face_halfedges(f).begin(), face_halfedges(f).end());
-    // kept part: i .. j, then j -> i (half-edge 2e + 1), in place (it is not longer than the face)
-    const std::size_t len_a = (rec.at_j + n - rec.at_i) % n + 1, len_b = n + 2 - len_a;
-    const std::size_t b0 = face_begin_[f];
-    for (std::size_t m = 0; m + 1 < len_a; ++m) {
-      face_vertex_[b0 + m] = cv[(rec.at_i + m) % n];
-      face_he_[b0 + m] = ch[(rec.at_i + m) % n];
-    }
-    face_vertex_[b0 + len_a - 1] = rec.j;
-    face_he_[b0 + len_a - 1] = 2 * e + 1;
-    face_len_[f] = len_a;
-    // new part: j .. i, then i -> j (half-edge 2e), appended
-    const std::size_t g = num_faces(), d2 = num_domains_++;
-    face_begin_.push_back(face_vertex_.size());
-    face_len_.push_back(len_b);
-    for (std::size_t m = 0; m + 1 < len_b; ++m) {
-      face_vertex_.push_back(cv[(rec.at_j + m) % n]);
-      face_he_.push_back(ch[(rec.at_j + m) % n]);
-      he_face_[ch[(rec.at_j + m) % n]] = g;
-    }
-    face_vertex_.push_back(rec.i);
-    face_he_.push_back(2 * e);
-    he_face_[2 * e] = g;
-    he_face_[2 * e + 1] = f;
-    face_kind_.push_back(face_kind::interior);
-    face_component_.push_back(face_component_[f]);
-    face_domain_.push_back(d2);
-    area_.push_back(0);   // construction-only arrays keep their size
-    box_lo_.push_back(box_lo_[f]);
-    box_hi_.push_back(box_hi_[f]);
-    // islands and floaters
-    for (std::size_t q : rec.moved_faces) face_domain_[q] = d2;
-    const auto is_moved = [](const std::vector<std::size_t>& v, std::size_t q) {
-      return std::find(v.begin(), v.end(), q) != v.end();
-    };
-    {
-      const std::size_t b = domain_face_begin_[d], len = domain_face_len_[d];
-      std::size_t keep = 1;
-      domain_face_begin_.push_back(domain_faces_.size());
-      domain_faces_.push_back(g);
-      for (std::size_t m = 1; m < len; ++m) {
-        const std::size_t q = domain_faces_[b + m];
-        if (is_moved(rec.moved_faces, q)) domain_faces_.push_back(q);
-        else domain_faces_[b + keep++] = q;
-      }
-      domain_face_len_[d] = keep;
-      domain_face_len_.push_back(domain_faces_.size() - domain_face_begin_.back());
-    }
-    {
-      const std::size_t b = floater_begin_[d], len = floater_len_[d];
-      std::size_t keep = 0;
-      floater_begin_.push_back(floater_.size());
-      for (std::size_t m = 0; m < len; ++m) {
-        const std::size_t q = floater_[b + m];
-        if (is_moved(rec.moved_floaters, q)) floater_.push_back(q);
-        else floater_[b + keep++] = q;
-      }
-      floater_len_[d] = keep;
-      floater_len_.push_back(floater_.size() - floater_begin_.back());
-    }
-    if (rec.wellbore_moves && wellbore_ == d) wellbore_ = d2;
-    // pipes: the new edge, then the edges of the new part and of the moved islands
-    const std::size_t np0 = pipes_.size();
-    add_pipe(e, d, d2);
-    const auto relink = [&](std::size_t h) {
-      const std::size_t ee = h >> 1;
-      const std::size_t s1 = face_domain_[he_face_[2 * ee]], s2 = face_domain_[he_face_[2 * ee + 1]];
-      const std::size_t k = edge_pipe_[ee];
-      if (k == no_index) {
-        if (s1 != s2 && s1 != no_index && s2 != no_index) add_pipe(ee, std::min(s1, s2), std::max(s1, s2));
-        return;   // a dangling edge that now separates the two parts becomes a pipe
-      }
-      if (k >= np0) return;
-      network_pipe& p = pipes_[k];
-      const std::size_t other = p.to_reservoir ? no_index : (p.a == d ? p.b : p.a);
-      const std::size_t now = s1 == other ? s2 : s1;
-      if (p.a == d) p.a = now;
-      else if (!p.to_reservoir && p.b == d) p.b = now;
-    };
-    for (std::size_t m = 0; m + 1 < len_b; ++m) relink(ch[(rec.at_j + m) % n]);
-    for (std::size_t q : rec.moved_faces)
-      for (std::size_t h : face_halfedges(q)) relink(h);
-    // pipe lists of d and d2 (the other domains' lists are unchanged: same pipes, same sides)
-    {
-      std::vector<std::size_t> ks(domain_pipes(d).begin(), domain_pipes(d).end());
-      for (std::size_t k = np0; k < pipes_.size(); ++k) ks.push_back(k);
-      for (std::size_t dd : {d, d2}) {
-        const std::size_t b = domain_pipe_.size();
-        for (std::size_t k : ks) {
-          const network_pipe& p = pipes_[k];
-          if (p.a == dd) {
-            domain_pipe_.push_back(k);
-            domain_pipe_sign_.push_back(1);
-          } else if (!p.to_reservoir && p.b == dd) {
-            domain_pipe_.push_back(k);
-            domain_pipe_sign_.push_back(-1);
-          }
-        }
-        if (dd == d) {
-          domain_pipe_begin_[d] = b;
-          domain_pipe_len_[d] = domain_pipe_.size() - b;
-        } else {
-          domain_pipe_begin_.push_back(b);
-          domain_pipe_len_.push_back(domain_pipe_.size() - b);
-        }
-      }
-    }
-    volume_.push_back(volume_[d]);
-    raw_volume_.push_back(raw_volume_[d]);
-    splits_.push_back(rec);
-    return d2;
-  }
+  std::size_t split_face(const face_split& rec);
 
  private:
   void check_sizes(std::size_t nx, std::size_t nr) const {
@@ -610,248 +282,34 @@ class domain_network {
     pipes_.push_back(network_pipe{e, edges_[e].i, edges_[e].j, a, b, false});
   }
 
-  void check_split(const face_split& rec) const {
-    const auto bad = [](const std::string& why) {
-      throw invalid_parameter("hfdem: parameter 'face_split' does not fit the network: " + why);
-    };
-    if (rec.face >= num_faces() || face_kind_[rec.face] != face_kind::interior) bad("no such interior face");
-    const auto c = face_cycle(rec.face);
-    if (rec.at_i >= c.size() || rec.at_j >= c.size() || rec.at_i == rec.at_j || c[rec.at_i] != rec.i ||
-        c[rec.at_j] != rec.j)
-      bad("cycle positions do not hold the edge's discs");
-    const std::size_t n = c.size();
-    if ((rec.at_i + 1) % n == rec.at_j || (rec.at_j + 1) % n == rec.at_i) bad("the discs are neighbours on the face");
-    const std::size_t d = face_domain_[rec.face];
-    for (std::size_t q : rec.moved_faces)
-      if (q >= num_faces() || face_kind_[q] != face_kind::island_outer || face_domain_[q] != d) bad("bad island face");
-    for (std::size_t q : rec.moved_floaters) {
-      const auto fl = domain_floaters(d);
-      if (std::find(fl.begin(), fl.end(), q) == fl.end()) bad("bad floater");
-    }
-  }
+  void check_split(const face_split& rec) const;
 
-  void check_input(std::span<const vec2> x, std::span<const S> r) {
-    check_sizes(x.size(), r.size());
-    for (std::size_t k = 0; k < r.size(); ++k) require_positive("radii", double(r[k]));
-    std::vector<std::pair<std::size_t, std::size_t>> keys;
-    keys.reserve(edges_.size());
-    for (const edge& e : edges_) {
-      if (e.i >= num_discs_ || e.j >= num_discs_ || e.i == e.j)
-        throw invalid_parameter("hfdem: parameter 'edges' holds (" + std::to_string(e.i) + ", " +
-                                std::to_string(e.j) + "): indices must differ and be below " +
-                                std::to_string(num_discs_));
-      keys.emplace_back(std::min(e.i, e.j), std::max(e.i, e.j));
-    }
-    std::sort(keys.begin(), keys.end());
-    if (std::adjacent_find(keys.begin(), keys.end()) != keys.end())
-      throw invalid_parameter("hfdem: parameter 'edges' holds a duplicate pair");
-  }
+  void check_input(std::span<const vec2> x, std::span<const S> r);
 
   std::size_t origin(std::size_t h) const { return (h & 1) ? edges_[h >> 1].j : edges_[h >> 1].i; }
   std::size_t target(std::size_t h) const { return (h & 1) ? edges_[h >> 1].i : edges_[h >> 1].j; }
 
   // Half-edge traversal (MODEL.md §8.1 step 2).
-  void build_faces(std::span<const vec2> x) {
-    const std::size_t nh = 2 * edges_.size();
-    std::vector<std::size_t> off(num_discs_ + 1, 0), out(nh), pos(nh);
-    for (const edge& e : edges_) { ++off[e.i + 1]; ++off[e.j + 1]; }
-    std::partial_sum(off.begin(), off.end(), off.begin());
-    {
-      std::vector<std::size_t> fill(off.begin(), off.end() - 1);
-      for (std::size_t h = 0; h < nh; ++h) out[fill[origin(h)]++] = h;
-    }
-    std::vector<S> ang(nh);
-    for (std::size_t h = 0; h < nh; ++h) {
-      const vec2 d = x[target(h)] - x[origin(h)];
-      ang[h] = std::atan2(d.y(), d.x());
-    }
-    for (std::size_t v = 0; v < num_discs_; ++v) {
-      std::sort(out.begin() + off[v], out.begin() + off[v + 1],
-                [&](std::size_t a, std::size_t b) { return ang[a] < ang[b]; });
-      for (std::size_t k = off[v]; k < off[v + 1]; ++k) pos[out[k]] = k - off[v];
-    }
-    auto next = [&](std::size_t h) {
-      const std::size_t t = h ^ 1, v = origin(t), deg = off[v + 1] - off[v];
-      return out[off[v] + (pos[t] + deg - 1) % deg];   // clockwise neighbour of u around v
-    };
-    degree_.resize(num_discs_);
-    for (std::size_t v = 0; v < num_discs_; ++v) degree_[v] = off[v + 1] - off[v];
-
-    he_face_.assign(nh, no_index);
-    face_begin_.clear();
-    face_len_.clear();
-    face_vertex_.clear();
-    face_vertex_.reserve(nh);
-    face_he_.clear();
-    face_he_.reserve(nh);
-    for (std::size_t h0 = 0; h0 < nh; ++h0) {
-      if (he_face_[h0] != no_index) continue;
-      const std::size_t f = face_begin_.size();
-      face_begin_.push_back(face_vertex_.size());
-      std::size_t h = h0;
-      do {
-        he_face_[h] = f;
-        face_vertex_.push_back(origin(h));
-        face_he_.push_back(h);
-        h = next(h);
-      } while (h != h0);
-      face_len_.push_back(face_vertex_.size() - face_begin_.back());
-    }
-  }
+  void build_faces(std::span<const vec2> x);
 
   // Outer face per component, islands, domain numbering (MODEL.md §8.1 step 3).
-  void classify_faces(std::span<const vec2> x) {
-    const std::size_t nf = num_faces();
-    // components by union-find over the edges
-    std::vector<std::size_t> parent(num_discs_);
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto find = [&](std::size_t a) {
-      while (parent[a] != a) a = parent[a] = parent[parent[a]];
-      return a;
-    };
-    for (const edge& e : edges_) parent[find(e.i)] = find(e.j);
-    area_.resize(nf);
-    box_lo_.resize(nf);
-    box_hi_.resize(nf);
-    std::vector<std::size_t>& comp = face_component_;
-    comp.resize(nf);
-    std::vector<std::size_t> outer_of(num_discs_, no_index);
-    for (std::size_t f = 0; f < nf; ++f) {
-      area_[f] = signed_area(f, x);
-      vec2 lo = x[face_cycle(f)[0]], hi = lo;
-      for (std::size_t v : face_cycle(f)) { lo = lo.cwiseMin(x[v]); hi = hi.cwiseMax(x[v]); }
-      box_lo_[f] = lo;
-      box_hi_[f] = hi;
-      comp[f] = find(face_cycle(f)[0]);
-      std::size_t& o = outer_of[comp[f]];
-      if (o == no_index || area_[f] < area_[o]) o = f;
-    }
-    face_kind_.assign(nf, face_kind::interior);
-    for (std::size_t f = 0; f < nf; ++f)
-      if (outer_of[comp[f]] == f) face_kind_[f] = face_kind::outer;
-    face_domain_.assign(nf, no_index);
-    num_domains_ = 0;
-    for (std::size_t f = 0; f < nf; ++f)
-      if (face_kind_[f] == face_kind::interior) face_domain_[f] = num_domains_++;
-    // islands: an outer face inside an interior face of another component
-    std::vector<std::size_t> island_container(nf, no_index);
-    for (std::size_t f = 0; f < nf; ++f) {
-      if (face_kind_[f] != face_kind::outer) continue;
-      const std::size_t g = smallest_containing_face(x, x[face_cycle(f)[0]], comp[f]);
-      if (g != no_index) {
-        face_kind_[f] = face_kind::island_outer;
-        island_container[f] = g;
-        face_domain_[f] = face_domain_[g];
-      }
-    }
-    std::vector<std::size_t> off(num_domains_ + 1, 0);
-    for (std::size_t f = 0; f < nf; ++f)
-      if (face_domain_[f] != no_index) ++off[face_domain_[f] + 1];
-    std::partial_sum(off.begin(), off.end(), off.begin());
-    domain_faces_.resize(off.back());
-    make_slices(off, domain_face_begin_, domain_face_len_);
-    std::vector<std::size_t> fill(off.begin(), off.end() - 1);
-    for (std::size_t f = 0; f < nf; ++f)   // interior faces first: they come before their islands
-      if (face_kind_[f] == face_kind::interior) domain_faces_[fill[face_domain_[f]]++] = f;
-    for (std::size_t f = 0; f < nf; ++f)
-      if (face_kind_[f] == face_kind::island_outer) domain_faces_[fill[face_domain_[f]]++] = f;
-  }
+  void classify_faces(std::span<const vec2> x);
 
   /// Smallest interior face (not of component `skip`) whose polygon contains p.
-  std::size_t smallest_containing_face(std::span<const vec2> x, const vec2& p, std::size_t skip) const {
-    const std::vector<std::size_t>& comp = face_component_;
-    std::size_t best = no_index;
-    for (std::size_t g = 0; g < num_faces(); ++g) {
-      if (face_kind_[g] != face_kind::interior || comp[g] == skip) continue;
-      if (p.x() < box_lo_[g].x() || p.y() < box_lo_[g].y() || p.x() > box_hi_[g].x() || p.y() > box_hi_[g].y())
-        continue;
-      if (best != no_index && area_[g] >= area_[best]) continue;
-      if (face_contains(g, x, p)) best = g;
-    }
-    return best;
-  }
+  std::size_t smallest_containing_face(std::span<const vec2> x, const vec2& p, std::size_t skip) const;
 
   // Floaters (MODEL.md §8.1 step 4).
-  void place_floaters(std::span<const vec2> x) {
-    std::vector<std::size_t> dom_of;
-    std::vector<std::size_t> who;
-    for (std::size_t v = 0; v < num_discs_; ++v) {
-      if (degree_[v] != 0) continue;
-      const std::size_t g = smallest_containing_face(x, x[v], no_index);
-      if (g == no_index) continue;
-      who.push_back(v);
-      dom_of.push_back(face_domain_[g]);
-    }
-    std::vector<std::size_t> off(num_domains_ + 1, 0);
-    for (std::size_t d : dom_of) ++off[d + 1];
-    std::partial_sum(off.begin(), off.end(), off.begin());
-    floater_.resize(who.size());
-    make_slices(off, floater_begin_, floater_len_);
-    std::vector<std::size_t> fill(off.begin(), off.end() - 1);
-    for (std::size_t k = 0; k < who.size(); ++k) floater_[fill[dom_of[k]]++] = who[k];
-  }
+  void place_floaters(std::span<const vec2> x);
 
   // Pipes (MODEL.md §8.1 step 5, §8.5).
   template <class Classifier>
-  void build_pipes(std::span<const vec2> x, Classifier& classify) {
-    vec2 lo = vec2::Constant(std::numeric_limits<S>::max()), hi = -lo;
-    for (std::size_t v = 0; v < num_discs_; ++v)
-      if (degree_[v] > 0) { lo = lo.cwiseMin(x[v]); hi = hi.cwiseMax(x[v]); }
-    pipes_.clear();
-    edge_pipe_.assign(edges_.size(), no_index);
-    num_reservoirs_ = 0;
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
-      std::size_t d1 = face_domain_[he_face_[2 * e]], d2 = face_domain_[he_face_[2 * e + 1]];
-      if (d1 == d2) continue;   // dangling edge, bridge inside one domain, or outside everything
-      const edge& ed = edges_[e];
-      if (d1 == no_index) std::swap(d1, d2);
-      if (d2 == no_index) {
-        const boundary_edge<S> be{e, ed.i, ed.j, S(0.5) * (x[ed.i] + x[ed.j]), lo, hi};
-        const int res = classify(be);
-        if (res < 0) continue;  // closed boundary
-        edge_pipe_[e] = pipes_.size();
-        pipes_.push_back(network_pipe{e, ed.i, ed.j, d1, std::size_t(res), true});
-        num_reservoirs_ = std::max(num_reservoirs_, std::size_t(res) + 1);
-      } else {
-        edge_pipe_[e] = pipes_.size();
-        pipes_.push_back(network_pipe{e, ed.i, ed.j, std::min(d1, d2), std::max(d1, d2), false});
-      }
-    }
-    std::vector<std::size_t> off(num_domains_ + 1, 0);
-    for (const network_pipe& p : pipes_) {
-      ++off[p.a + 1];
-      if (!p.to_reservoir) ++off[p.b + 1];
-    }
-    std::partial_sum(off.begin(), off.end(), off.begin());
-    domain_pipe_.resize(off.back());
-    domain_pipe_sign_.resize(off.back());
-    make_slices(off, domain_pipe_begin_, domain_pipe_len_);
-    std::vector<std::size_t> fill(off.begin(), off.end() - 1);
-    for (std::size_t k = 0; k < pipes_.size(); ++k) {
-      const network_pipe& p = pipes_[k];
-      domain_pipe_[fill[p.a]] = k;
-      domain_pipe_sign_[fill[p.a]++] = 1;
-      if (!p.to_reservoir) {
-        domain_pipe_[fill[p.b]] = k;
-        domain_pipe_sign_[fill[p.b]++] = -1;
-      }
-    }
-  }
+  void build_pipes(std::span<const vec2> x, Classifier& classify);
 
   /// (begin, length) slices from CSR offsets.
   static void make_slices(const std::vector<std::size_t>& off, std::vector<std::size_t>& begin,
-                            std::vector<std::size_t>& len) {
-    begin.assign(off.begin(), off.end() - 1);
-    len.resize(begin.size());
-    for (std::size_t d = 0; d < begin.size(); ++d) len[d] = off[d + 1] - off[d];
-  }
+                            std::vector<std::size_t>& len);
 
-  void find_wellbore(std::span<const vec2> x) {
-    wellbore_ = no_index;
-    if (!params_.wellbore_point) return;
-    const std::size_t g = smallest_containing_face(x, *params_.wellbore_point, no_index);
-    if (g != no_index) wellbore_ = face_domain_[g];
-  }
+  void find_wellbore(std::span<const vec2> x);
 
   params params_;
   std::size_t num_discs_ = 0;
@@ -882,3 +340,7 @@ class domain_network {
 };
 
 }  // namespace hfdem::flow
+
+// The member definitions of the construction and of the face split (file comment).
+#include <hfdem/flow/network_construction.hpp>
+#include <hfdem/flow/network_face_split.hpp>
