@@ -4,9 +4,9 @@
 /// contacts of the simulation, the flow_state, the solver and the fluid clock, and writes the
 /// pressure forces into sim.particles.applied_force. Settings: coupling_params
 /// (flow/coupling_params.hpp); checkpoint sections: flow/coupling_checkpoint.hpp;
-/// re-identification: flow/reidentify.hpp.
-/// Over 600 lines because construction, stepping, the hooks and the edge -> contact map all
-/// keep the one network, flow state and map consistent.
+/// re-identification: flow/reidentify.hpp; the members that read the contacts (graph edges of
+/// the network, aperture inputs per pipe, re-identification): flow/coupling_network.hpp, which
+/// this header includes at its end.
 ///
 /// Construction (once; the topology is then frozen, MODEL.md §8.1 "pipes persist", unless
 /// `reidentify` is on):
@@ -458,110 +458,17 @@ class coupled_flow {
   }
 
   // Graph edges from the contacts, then the network (MODEL.md §8.1).
-  domain_network<S> build_network(Sim& sim, const params& p) {
-    p.validate();
-    sim.update_contacts();
-    std::vector<edge> edges;
-    const auto& ct = sim.contacts;
-    for (std::size_t c = 0; c < ct.size(); ++c) {
-      if (ct.flags[c] & contact_replaced) continue;
-      const auto [i, j] = ct.pair[c];
-      bool bonded = false;
-      if constexpr (contact::BondLaw<contact_law, D, S>) bonded = contact_law::intact(ct.state[c]);
-      const S gap = (sim.particles.position[j] - sim.particles.position[i]).norm() - sim.particles.radius[i] -
-                    sim.particles.radius[j];
-      if (bonded || gap <= p.gap_tolerance) {
-        edges.push_back(edge{i, j});
-        source_.push_back(edge_source::contact);
-      }
-    }
-    for (std::size_t c = 0; c < sim.joints.size(); ++c) {
-      edges.push_back(edge{sim.joints.pair[c].i, sim.joints.pair[c].j});
-      source_.push_back(edge_source::joint);
-    }
-    // reservoir ids: open sides numbered in the order left, right, bottom, top
-    const side_condition<S>* sides[4] = {&p.sides.left, &p.sides.right, &p.sides.bottom, &p.sides.top};
-    int next = 0;
-    for (int s = 0; s < 4; ++s) {
-      side_res_[s] = sides[s]->open ? next++ : closed_boundary;
-      if (sides[s]->open) reservoir_pressure_.push_back(sides[s]->pressure);
-    }
-    const by_side cls{side_res_[0], side_res_[1], side_res_[2], side_res_[3]};
-    network_params<S> np{.thickness = sim.particles.thickness, .min_volume_fraction = p.min_volume_fraction,
-                         .wellbore_point = p.wellbore_point};
-    return domain_network<S>(std::span<const vec2>(sim.particles.position), std::span<const S>(sim.particles.radius),
-                             std::span<const edge>(edges), np, cls);
-  }
+  domain_network<S> build_network(Sim& sim, const params& p);
 
   // One aperture_input per pipe edge (MODEL.md §8.3): total normal force (compression +),
   // surface gap (joints: the opening along the joint normal), bond flag, pipe class.
-  void fill_aperture_inputs(std::span<const vec2> x, std::span<const S> r) {
-    for (const network_pipe& q : net_.pipes()) {
-      const std::size_t e = q.edge;
-      aperture_input<S>& in = per_edge_[e];
-      const std::size_t c = edge_contact_[e];
-      const S geo_gap = (x[q.j] - x[q.i]).norm() - r[q.i] - r[q.j];
-      if (source_[e] == edge_source::contact) {
-        in.joint = false;
-        in.cls = pipe_class::matrix;
-        in.gap = geo_gap;
-        if (c == absent) {
-          in.normal_force = 0;
-          in.bond_intact = false;
-        } else {
-          in.normal_force = sim_.contacts.fn[c];
-          if constexpr (contact::BondLaw<contact_law, D, S>) in.bond_intact = contact_law::intact(sim_.contacts.state[c]);
-          else in.bond_intact = false;
-        }
-      } else {
-        in.joint = true;
-        in.cls = pipe_class::natural_fracture;
-        if (c == absent) {
-          in.normal_force = 0;
-          in.bond_intact = false;
-          in.gap = geo_gap;
-        } else {
-          const auto& js = sim_.joints.state[c];
-          in.normal_force = sim_.joints.fn[c];
-          in.joint_set = sim_.joint_set_of[c];
-          if constexpr (contact::BondLaw<joint_law, D, S>) in.bond_intact = joint_law::intact(js);
-          else in.bond_intact = false;
-          if constexpr (requires { js.un; js.ud; }) in.gap = js.un - js.ud;  // opening along n_j since install
-          else in.gap = geo_gap;
-        }
-      }
-    }
-  }
+  void fill_aperture_inputs(std::span<const vec2> x, std::span<const S> r);
 
   // ---- re-identification (flow/reidentify.hpp) ------------------------------------------
-  void mark_contacts() {
-    reid_.mark(sim_.contacts, std::span<const edge_source>(source_), std::span<const std::size_t>(edge_contact_));
-  }
-  void reidentify(std::span<const vec2> x, std::span<const S> r) {
-    reid_.scan(sim_.contacts, net_, std::span<const edge_source>(source_), std::span<const std::size_t>(edge_contact_),
-               x, r, p_.gap_tolerance, [&](std::size_t c, const face_split& rec) {
-                 const std::size_t d = net_.face_domain(rec.face), wb = net_.wellbore(), np0 = net_.num_pipes();
-                 const std::size_t d2 = apply_split(rec);
-                 edge_contact_.back() = c;
-                 for (std::size_t k = np0; k < net_.num_pipes(); ++k) {  // pipes persist (MODEL.md §8.1)
-                   const network_pipe& q = net_.pipes()[k];
-                   if (source_[q.edge] == edge_source::contact)
-                     sim_.pin_contact(std::uint32_t(std::min(q.i, q.j)), std::uint32_t(std::max(q.i, q.j)));
-                 }
-                 share_split(net_, state_, d, d2, wb, x, r);
-               });
-  }
+  void mark_contacts();
+  void reidentify(std::span<const vec2> x, std::span<const S> r);
   // Topology of one split and the sizes of everything indexed by edge, pipe or domain.
-  std::size_t apply_split(const face_split& rec) {
-    const std::size_t d = net_.face_domain(rec.face);
-    const std::size_t d2 = net_.split_face(rec);
-    source_.push_back(edge_source::contact);
-    edge_contact_.push_back(absent);
-    per_edge_.push_back(aperture_input<S>{});
-    grow_state_for_split(net_, state_, d);
-    if constexpr (requires { solver_.reset(); }) solver_.reset();   // new sparsity pattern
-    return d2;
-  }
+  std::size_t apply_split(const face_split& rec);
 
   // ---- |dV|/V limit (MODEL.md §8.7, file comment) ------------------------------------------
   void clamp_volume_change() {
@@ -623,3 +530,6 @@ class coupled_flow {
 };
 
 }  // namespace hfdem::flow
+
+// The members that read the contacts (file comment).
+#include <hfdem/flow/coupling_network.hpp>
