@@ -9,10 +9,10 @@
 /// particle sums its own contacts in a fixed order (a CSR adjacency built at every rebuild), so
 /// results are bit-identical on any number of OpenMP threads.
 ///
-/// Length (over 600 lines): the cycle's phases (rebuild, three contact families, force sums,
-/// integration, walls and servos) all read and write the same store and contact arrays, and
-/// the fixed summation order that makes threads bit-identical spans them; one class keeps that
-/// invariant in one place.
+/// The class and its per-step cycle are here; members of other roles are declared here and
+/// defined in headers included at the end: the contact list, bonds, joints and particle
+/// removal (model/simulation_topology.hpp), the timestep estimate (model/simulation_timestep.hpp)
+/// and the measurements (model/simulation_measurements.hpp).
 #pragma once
 #include <hfdem/boundary/servo.hpp>
 #include <hfdem/boundary/wall.hpp>
@@ -216,58 +216,11 @@ class simulation {
 
   /// Rebuild the candidate pairs and merge them into the contact arrays when the search says
   /// so (or after a topology change).
-  void update_contacts(bool force = false) {
-    const auto view = particle_view();
-    bool rebuild = force || topology_dirty_ || search_.needs_rebuild(view);
-    if (!rebuild) {  // walls move on their own; with skin 0 any wall motion needs a rebuild
-      for (std::size_t w = 0; w < walls.size() && !rebuild; ++w)
-        rebuild = w >= wall_ref_.size() || (walls[w].p0 - wall_ref_[w]).norm() > S(0.5) * search_.skin();
-    }
-    if (!rebuild) return;
-    search_.rebuild(view, std::max(settings.contact_margin, extra_margin_));
-    auto keep = [&](std::size_t k) {
-      return contact::keep_alive<contact_law>(contacts.state[k]) || contacts.flags[k] != 0;
-    };
-    if (joint_segments.empty()) {
-      merge_contacts(contacts, search_.pairs(), scratch_contacts_, keep);
-      std::swap(contacts, scratch_contacts_);
-    } else {  // registered joint planes: new pairs across them become joints (register_joint_segment)
-      new_contacts_.clear();
-      merge_contacts(contacts, search_.pairs(), scratch_contacts_, keep,
-                     [&](std::size_t m) { new_contacts_.push_back(m); });
-      std::swap(contacts, scratch_contacts_);
-      form_joints(new_contacts_);
-    }
-    rebuild_wall_candidates();
-    build_adjacency();
-    wall_ref_.resize(walls.size());
-    for (std::size_t w = 0; w < walls.size(); ++w) wall_ref_[w] = walls[w].p0;
-    topology_dirty_ = false;
-    ++rebuild_count;
-  }
+  void update_contacts(bool force = false);
 
   /// Bond every disc–disc contact whose surface gap is <= max_gap [m] (MODEL.md §3.2); returns
   /// the number of bonds installed. Strengths are drawn from g.
-  std::size_t install_bonds(rng& g, S max_gap = 0) {
-    static_assert(contact::BondLaw<contact_law, D, S>,
-                  "install_bonds: model::contact_law is not a BondLaw (it needs static install(params const&, "
-                  "state&, contact_kinematics const&, rng&), intact(state), failure(state))");
-    require_finite("max_gap", max_gap);
-    extra_margin_ = std::max(S(0), max_gap);
-    update_contacts(true);
-    std::size_t n = 0;
-    for (std::size_t c = 0; c < contacts.size(); ++c) {
-      if (contacts.flags[c] & contact_replaced) continue;
-      const auto k = pair_kinematics(contacts.pair[c].i, contacts.pair[c].j, S(0));
-      if (k.gap() <= max_gap) {
-        contact_law::install(settings.contact, contacts.state[c], k, g);
-        ++n;
-      }
-    }
-    extra_margin_ = 0;
-    dt_dirty_ = true;
-    return n;
-  }
+  std::size_t install_bonds(rng& g, S max_gap = 0);
 
   std::size_t bond_count() const {
     std::size_t n = 0;
@@ -286,40 +239,7 @@ class simulation {
   /// MODEL.md §4.3: every disc–disc contact with surface gap <= gap_tol whose centre segment
   /// properly crosses the segment a–b becomes a smooth joint of set `set` (its bond and linear
   /// part are dropped). Returns the number of joint contacts created. 2D only.
-  std::size_t install_joint(std::size_t set, const vec_t& a, const vec_t& b, S gap_tol = 0) {
-    static_assert(std::is_same_v<D, dim2>, "install_joint: joint segments are 2D");
-    if (set >= joint_sets.size()) throw_invalid("joint set", double(set), "[0, number of joint sets)");
-    extra_margin_ = std::max(S(0), gap_tol);
-    update_contacts(true);
-    extra_margin_ = 0;
-    std::vector<std::size_t> made;
-    for (std::size_t c = 0; c < contacts.size(); ++c) {
-      if (contacts.flags[c] & contact_replaced) continue;
-      const auto [i, j] = contacts.pair[c];
-      const auto k = pair_kinematics(i, j, S(0));
-      if (k.gap() > gap_tol) continue;
-      if (!segments_cross(a, b, particles.position[i], particles.position[j])) continue;
-      made.push_back(c);
-    }
-    for (std::size_t c : made) {
-      const auto [i, j] = contacts.pair[c];
-      const auto k = pair_kinematics(i, j, S(0));
-      typename joint_law::state js{};
-      joint_law::install(joint_sets[set], js, k, contacts.force[c]);
-      const std::size_t m = joints.size();
-      joints.resize(m + 1);
-      joints.make_new(contacts.pair[c], m);
-      joints.state[m] = js;
-      joint_set_of.push_back(static_cast<std::uint32_t>(set));
-      contacts.state[c] = typename contact_law::state{};
-      contacts.flags[c] |= contact_replaced;
-      contacts.force[c].setZero();
-    }
-    sort_joints();
-    topology_dirty_ = true;
-    dt_dirty_ = true;
-    return made.size();
-  }
+  std::size_t install_joint(std::size_t set, const vec_t& a, const vec_t& b, S gap_tol = 0);
 
   /// \brief Register the segment a-b as a joint plane of set `set` (MODEL.md §4.3, 2D): the
   /// plane exists whether or not two discs touch across it. Every disc–disc pair of the contact
@@ -330,121 +250,25 @@ class simulation {
   /// install_joint first for the pairs that touch now (they keep the joint's own installation:
   /// carried force, bond). Returns the joint contacts created now. The segments are part of
   /// the checkpoint. Without registered segments a rebuild is exactly what it was.
-  std::size_t register_joint_segment(std::size_t set, const vec_t& a, const vec_t& b) {
-    static_assert(std::is_same_v<D, dim2>, "register_joint_segment: joint segments are 2D");
-    static_assert(requires(const typename joint_law::params& p, typename joint_law::state& s, const kinematics& k) {
-      joint_law::install_formed(p, s, k);
-    }, "register_joint_segment: model::joint_law needs static install_formed(params const&, state&, "
-       "contact_kinematics const&)");
-    if (set >= joint_sets.size()) throw_invalid("joint set", double(set), "[0, number of joint sets)");
-    for (int q = 0; q < 2; ++q) {
-      require_finite("joint segment a", a[q]);
-      require_finite("joint segment b", b[q]);
-    }
-    if (!((b - a).squaredNorm() > 0)) throw_invalid("joint segment length", (b - a).norm(), "(0, inf)");
-    joint_segments.push_back({a, b, static_cast<std::uint32_t>(set)});
-    const std::size_t before = joints.size();
-    update_contacts(true);  // pairs new to the list are formed here ...
-    std::vector<std::size_t> all(contacts.size());
-    for (std::size_t c = 0; c < all.size(); ++c) all[c] = c;
-    form_joints(all);       // ... the pairs already in it here
-    build_adjacency();
-    dt_dirty_ = true;
-    return joints.size() - before;
-  }
+  std::size_t register_joint_segment(std::size_t set, const vec_t& a, const vec_t& b);
 
   /// Remove the particles for which keep[i] is false (wellbore carving, floaters); contacts,
   /// joints and wall contacts of removed particles go with them.
-  void remove_particles(const std::vector<bool>& keep) {
-    if (keep.size() != particles.size()) throw_invalid("keep.size()", double(keep.size()), "[particles.size()]");
-    const auto map = particles.compact(keep);
-    auto remap = [&](auto& arr, bool wall_pairs, std::vector<std::uint32_t>* sets) {
-      std::size_t m = 0;
-      for (std::size_t k = 0; k < arr.size(); ++k) {
-        auto p = arr.pair[k];
-        const std::uint32_t nj = map[p.j];
-        const std::uint32_t ni = wall_pairs ? p.i : map[p.i];
-        if (ni == UINT32_MAX || nj == UINT32_MAX) continue;
-        arr.copy_from(arr, k, m);
-        arr.pair[m] = {ni, nj};
-        if (sets) (*sets)[m] = (*sets)[k];
-        ++m;
-      }
-      arr.resize(m);
-      if (sets) sets->resize(m);
-    };
-    remap(contacts, false, nullptr);
-    remap(joints, false, &joint_set_of);
-    remap(wall_contacts, true, nullptr);
-    topology_dirty_ = true;
-    dt_dirty_ = true;
-  }
+  void remove_particles(const std::vector<bool>& keep);
 
   // ----------------------------------------------------------------------------- measurements
 
   /// sum_c F^c (x) l^c over disc–disc and joint contacts (MODEL.md §6 step 2); divide by the
   /// area (2D: times thickness) of the region to get the mean stress, compression positive.
-  tensor contact_stress_sum() const {
-    tensor s = tensor::Zero();
-    auto add = [&](const auto& arr) {
-      for (std::size_t c = 0; c < arr.size(); ++c) {
-        const auto [i, j] = arr.pair[c];
-        s += arr.force[c] * (particles.position[j] - particles.position[i]).transpose();
-      }
-    };
-    add(contacts);
-    add(joints);
-    return s;
-  }
+  tensor contact_stress_sum() const;
 
   /// Mean |unbalanced force| of free particles over mean |contact force| of loaded contacts.
-  S unbalanced_force_ratio() const {
-    S fu = 0, fc = 0;
-    std::size_t nu = 0, nc = 0;
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      if (particles.fixity[i] & (fix_x | fix_y)) continue;
-      fu += (particles.force[i] + particles.applied_force[i]).norm();
-      ++nu;
-    }
-    auto add = [&](const auto& arr) {
-      for (std::size_t c = 0; c < arr.size(); ++c)
-        if (arr.force[c].squaredNorm() > 0) {
-          fc += arr.force[c].norm();
-          ++nc;
-        }
-    };
-    add(contacts);
-    add(joints);
-    add(wall_contacts);
-    if (nc == 0 || nu == 0) return S(0);
-    return (fu / S(nu)) / (fc / S(nc));
-  }
+  S unbalanced_force_ratio() const;
 
-  S kinetic_energy() const {
-    S e = 0;
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      e += S(0.5) * particles.mass[i] * particles.velocity[i].squaredNorm();
-      if constexpr (std::is_same_v<D, dim2>) e += S(0.5) * particles.inertia[i] * particles.spin[i] * particles.spin[i];
-      else e += S(0.5) * particles.inertia[i] * particles.spin[i].squaredNorm();
-    }
-    return e;
-  }
+  S kinetic_energy() const;
 
   /// Number of active (force-carrying) contacts of particle i, walls included.
-  std::vector<int> coordination() const {
-    std::vector<int> n(particles.size(), 0);
-    auto add = [&](const auto& arr, bool wall_pairs) {
-      for (std::size_t c = 0; c < arr.size(); ++c)
-        if (arr.force[c].squaredNorm() > 0) {
-          if (!wall_pairs) ++n[arr.pair[c].i];
-          ++n[arr.pair[c].j];
-        }
-    };
-    add(contacts, false);
-    add(joints, false);
-    add(wall_contacts, true);
-    return n;
-  }
+  std::vector<int> coordination() const;
 
   /// Contact kinematics of particles i < j for a step of length step_dt (velocities as now).
   [[gnu::always_inline]] inline kinematics pair_kinematics(std::uint32_t i, std::uint32_t j, S step_dt) const {
@@ -530,151 +354,23 @@ class simulation {
   std::span<const S> rotational_stiffness() const { return krot_; }
 
   /// Re-estimate the step (and, for density scaling, the inertial masses) now.
-  void update_timestep() {
-    update_contacts();
-    const std::size_t n = particles.size();
-    ktr_.assign(n, 0);
-    krot_.assign(n, 0);
-    if constexpr (timestep_type::needs_stiffness) {
-      auto& kdir = kdir_;  // member buffers: no allocation once grown
-      kdir.assign(n, vec_t::Zero());
-      auto add = [&](std::size_t p, const contact_stiffness<S>& st, const vec_t& nrm, S lever) {
-        for (int a = 0; a < D::value; ++a) kdir[p][a] += (st.kn - st.ks) * nrm[a] * nrm[a] + st.ks;
-        krot_[p] += st.ks * lever * lever + st.krot;
-      };
-      for (std::size_t c = 0; c < contacts.size(); ++c) {
-        if (contacts.flags[c] & contact_replaced) continue;
-        const auto [i, j] = contacts.pair[c];
-        const auto k = pair_kinematics(i, j, S(0));
-        const auto st = contact_law::stiffness(settings.contact, contacts.state[c], k);
-        add(i, st, k.normal, particles.radius[i]);
-        add(j, st, k.normal, particles.radius[j]);
-      }
-      for (std::size_t c = 0; c < joints.size(); ++c) {
-        const auto [i, j] = joints.pair[c];
-        const auto k = pair_kinematics(i, j, S(0));
-        const auto st = joint_law::stiffness(joint_sets[joint_set_of[c]], joints.state[c], k);
-        add(i, st, k.normal, S(0));
-        add(j, st, k.normal, S(0));
-      }
-      auto& kw = kwall_;
-      kw.assign(walls.size(), S(0));
-      for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
-        const auto [w, p] = wall_contacts.pair[c];
-        const auto k = wall_kinematics(w, p, S(0));
-        const auto st = wall_law::stiffness(settings.wall, wall_contacts.state[c], k);
-        add(p, st, k.normal, particles.radius[p]);
-        kw[w] = std::max(kw[w], st.kn);
-      }
-      for (std::size_t i = 0; i < n; ++i) ktr_[i] = kdir[i].maxCoeff();
-      for (auto& s : servos)
-        if (s.wall_index < kw.size() && kw[s.wall_index] > 0) s.kn_wall = kw[s.wall_index];
-    }
-    dt = timestep_type::update(settings.timestep, particles, std::span<const S>(ktr_), std::span<const S>(krot_));
-    unscaled_left_ = false;
-    for (std::size_t i = 0; i < n && !unscaled_left_; ++i)
-      unscaled_left_ = ktr_[i] == 0 && particles.inertial_mass[i] == particles.mass[i];
-    if (!(dt > 0) || !std::isfinite(dt)) {
-      std::ostringstream os;
-      os << "hfdem: step " << step_count << ": timestep estimate is " << dt << " (not a positive number)";
-      throw simulation_error(os.str());
-    }
-    dt_dirty_ = false;
-  }
+  void update_timestep();
 
  private:
   /// True when the segments p-q and xa-xb properly cross (orientation tests on both; MODEL.md §4.3).
-  static bool segments_cross(const vec_t& p, const vec_t& q, const vec_t& xa, const vec_t& xb) {
-    auto orient = [](const vec_t& u, const vec_t& v, const vec_t& w) {
-      return (v - u).x() * (w - u).y() - (v - u).y() * (w - u).x();
-    };
-    const S o1 = orient(p, q, xa), o2 = orient(p, q, xb), o3 = orient(xa, xb, p), o4 = orient(xa, xb, q);
-    return (o1 > 0) != (o2 > 0) && o1 != 0 && o2 != 0 && (o3 > 0) != (o4 > 0) && o3 != 0 && o4 != 0;
-  }
+  static bool segments_cross(const vec_t& p, const vec_t& q, const vec_t& xa, const vec_t& xb);
 
   /// Contacts `cand` (indices into `contacts`) that are no joint and whose centre segment
   /// crosses a registered joint segment become formed joints of the first such segment's set.
-  void form_joints(const std::vector<std::size_t>& cand) {
-    if constexpr (std::is_same_v<D, dim2>) {
-      std::size_t made = 0;
-      for (std::size_t c : cand) {
-        if (contacts.flags[c] & contact_replaced) continue;
-        const auto [i, j] = contacts.pair[c];
-        const vec_t& xa = particles.position[i];
-        const vec_t& xb = particles.position[j];
-        for (const auto& sg : joint_segments) {
-          if (!segments_cross(sg.a, sg.b, xa, xb)) continue;
-          const auto k = pair_kinematics(i, j, S(0));
-          const std::size_t m = joints.size();
-          joints.resize(m + 1);
-          joints.make_new(contacts.pair[c], m);
-          joint_law::install_formed(joint_sets[sg.set], joints.state[m], k);
-          joints.flags[m] = contact_formed;
-          joint_set_of.push_back(sg.set);
-          contacts.state[c] = typename contact_law::state{};
-          contacts.flags[c] |= contact_replaced;
-          contacts.force[c].setZero();
-          ++made;
-          break;
-        }
-      }
-      // No timestep re-estimate: a dormant joint adds no stiffness (and a restarted run,
-      // which forms them at its first rebuild, must keep the uninterrupted run's steps).
-      if (made > 0) sort_joints();
-    }
-  }
+  void form_joints(const std::vector<std::size_t>& cand);
 
-  void rebuild_wall_candidates() {
-    wall_pairs_.clear();
-    const S cut = std::max(settings.contact_margin, extra_margin_) + search_.skin();
-    for (std::uint32_t w = 0; w < walls.size(); ++w)
-      for (std::uint32_t p = 0; p < particles.size(); ++p) {
-        const S dist = (particles.position[p] - walls[w].closest_point(particles.position[p])).norm();
-        if (dist <= particles.radius[p] + cut) wall_pairs_.push_back({w, p});
-      }
-    merge_contacts(wall_contacts, std::span<const search::pair_ij>(wall_pairs_), scratch_walls_,
-                   [](std::size_t) { return false; });
-    std::swap(wall_contacts, scratch_walls_);
-  }
+  void rebuild_wall_candidates();
 
   /// CSR: for each particle the codes (index << 1 | is_b) of its disc–disc contacts, then of
   /// its joints (index offset by contacts.size()), in increasing order.
-  void build_adjacency() {
-    const std::size_t n = particles.size();
-    adj_offset_.assign(n + 1, 0);
-    for (const auto& p : contacts.pair) { ++adj_offset_[p.i + 1]; ++adj_offset_[p.j + 1]; }
-    for (const auto& p : joints.pair) { ++adj_offset_[p.i + 1]; ++adj_offset_[p.j + 1]; }
-    for (std::size_t i = 0; i < n; ++i) adj_offset_[i + 1] += adj_offset_[i];
-    adj_.resize(adj_offset_[n]);
-    fill_.assign(adj_offset_.begin(), adj_offset_.end() - 1);
-    const std::uint32_t nc = static_cast<std::uint32_t>(contacts.size());
-    for (std::uint32_t c = 0; c < contacts.size(); ++c) {
-      adj_[fill_[contacts.pair[c].i]++] = c << 1;
-      adj_[fill_[contacts.pair[c].j]++] = (c << 1) | 1u;
-    }
-    for (std::uint32_t c = 0; c < joints.size(); ++c) {
-      adj_[fill_[joints.pair[c].i]++] = (nc + c) << 1;
-      adj_[fill_[joints.pair[c].j]++] = ((nc + c) << 1) | 1u;
-    }
-  }
+  void build_adjacency();
 
-  void sort_joints() {
-    std::vector<std::size_t> order(joints.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      const auto x = joints.pair[a], y = joints.pair[b];
-      return x.i < y.i || (x.i == y.i && x.j < y.j);
-    });
-    contact_array<joint_law, D, S> sorted;
-    sorted.resize(joints.size());
-    std::vector<std::uint32_t> sets(joints.size());
-    for (std::size_t m = 0; m < order.size(); ++m) {
-      sorted.copy_from(joints, order[m], m);
-      sets[m] = joint_set_of[order[m]];
-    }
-    joints = std::move(sorted);
-    joint_set_of = std::move(sets);
-  }
+  void sort_joints();
 
   /// Force–displacement at every contact (MODEL.md §1.1 step 2), in parallel, results per contact.
   void compute_forces() {
@@ -845,33 +541,10 @@ class simulation {
 
   /// True when a loaded contact (non-zero force) touches a particle that had no loaded contact
   /// at the last estimate and still has its true inertial mass.
-  bool unscaled_particle_loaded() const {
-    const std::size_t n = particles.size();
-    auto unscaled = [&](std::uint32_t p) {
-      return (ktr_.size() != n || ktr_[p] == 0) && particles.inertial_mass[p] == particles.mass[p];
-    };
-    for (std::size_t c = 0; c < contacts.size(); ++c)
-      if (!(contacts.flags[c] & contact_replaced) && contacts.force[c].squaredNorm() > 0 &&
-          (unscaled(contacts.pair[c].i) || unscaled(contacts.pair[c].j)))
-        return true;
-    for (std::size_t c = 0; c < joints.size(); ++c)
-      if (joints.force[c].squaredNorm() > 0 && (unscaled(joints.pair[c].i) || unscaled(joints.pair[c].j)))
-        return true;
-    for (std::size_t c = 0; c < wall_contacts.size(); ++c)
-      if (wall_contacts.force[c].squaredNorm() > 0 && unscaled(wall_contacts.pair[c].j)) return true;
-    return false;
-  }
+  bool unscaled_particle_loaded() const;
 
   /// Largest normal stiffness of the disc contacts of wall w [N/m] (0 without contacts).
-  S wall_stiffness(std::size_t w) const {
-    S kw = 0;
-    for (std::size_t c = 0; c < wall_contacts.size(); ++c) {
-      const auto [wi, p] = wall_contacts.pair[c];
-      if (wi != w) continue;
-      kw = std::max(kw, wall_law::stiffness(settings.wall, wall_contacts.state[c], wall_kinematics(wi, p, S(0))).kn);
-    }
-    return kw;
-  }
+  S wall_stiffness(std::size_t w) const;
 
   [[noreturn]] void fail_non_finite(std::size_t i) const {
     std::ostringstream os;
@@ -901,3 +574,8 @@ class simulation {
 };
 
 }  // namespace hfdem
+
+// Members defined by role (file comment).
+#include <hfdem/model/simulation_measurements.hpp>
+#include <hfdem/model/simulation_timestep.hpp>
+#include <hfdem/model/simulation_topology.hpp>
