@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Positive and negative compile-time checks of every policy role (STYLE C3, C5).
 #include <doctest/doctest.h>
+#include <hfdem/contact/flat_joint.hpp>
+#include <hfdem/contact/parallel_bond.hpp>
 #include <hfdem/model/policies.hpp>
 #include <hfdem/search/brute_force.hpp>
 #include <hfdem/search/cell_list.hpp>
@@ -71,6 +73,18 @@ static_assert(!contact::ContactLaw<neg::state_without_default, dim2, double>);
 static_assert(!contact::ContactLaw<neg::params_not_validated, dim2, double>);
 static_assert(!integrate::Damping<neg::damping_without_params, double>);
 static_assert(!ModelPolicies<neg::model_missing_search>);
+// Every library policy names itself (NamedPolicy): a checkpoint records the names (model_tag).
+static_assert(NamedPolicy<contact::linear<dim2>> && NamedPolicy<contact::parallel_bond<dim2>> &&
+              NamedPolicy<contact::linear_parallel_bond<dim2>> && NamedPolicy<contact::flat_joint<dim2>> &&
+              NamedPolicy<contact::smooth_joint<dim2>>);
+static_assert(NamedPolicy<hfdem::search::brute_force<dim2>> && NamedPolicy<hfdem::search::cell_list<dim2>> &&
+              NamedPolicy<hfdem::search::verlet_list<dim2>>);
+static_assert(NamedPolicy<integrate::leapfrog> && NamedPolicy<integrate::local_damping> &&
+              NamedPolicy<integrate::viscous_damping> && NamedPolicy<integrate::no_damping> &&
+              NamedPolicy<integrate::critical_timestep> && NamedPolicy<integrate::fixed_timestep> &&
+              NamedPolicy<integrate::density_scaling>);
+static_assert(!NamedPolicy<neg::damping_without_params>);
+static_assert(contact::flat_joint<dim2>::name() == "flat_joint");
 static_assert(!contact::ContactLaw<contact::linear<dim2>, dim3, double>);  // wrong dimension
 
 TEST_CASE("concept checks are compile-time (this file compiling is the test)") {
