@@ -109,3 +109,76 @@ TEST_CASE("domain volumes do not depend on the update history: one domain, two s
   CHECK(same_ab == a.num_domains());
   CHECK(same_bc == a.num_domains());
 }
+
+namespace {
+// The volume formula as it was written before each side's direction was taken once per face
+// (one theta evaluation for the side leaving a vertex and one more for the side arriving at the
+// next): the reference the present pore_area must equal bit for bit.
+double two_theta_volume(const net_t& net, const edge_directions<double>& dirs, std::size_t d,
+                        const std::vector<v2>& x, const std::vector<double>& r) {
+  const auto ed = net.edges();
+  const auto theta = [&](std::size_t e) { return dirs.theta(e, x[ed[e].j] - x[ed[e].i]); };
+  const auto dir = [&](std::size_t h) { return (h & 1) ? theta(h >> 1) + hfdem::pi : theta(h >> 1); };
+  double area = 0;
+  for (std::size_t f : net.domain_faces(d)) {
+    const auto c = net.face_cycle(f);
+    const auto hs = net.face_halfedges(f);
+    const std::size_t n = c.size();
+    const v2 o = x[c[0]];
+    double poly = 0, sectors = 0, back = dir(hs[n - 1] ^ 1);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t v = c[k], w = c[k + 1 == n ? 0 : k + 1];
+      poly += hfdem::flow::detail::cross2<double>(x[v] - o, x[w] - o);
+      double alpha = back - dir(hs[k]);
+      if (alpha <= 0) alpha += 2 * hfdem::pi;
+      if (alpha <= 0) alpha += 2 * hfdem::pi;
+      if (alpha > 2 * hfdem::pi) alpha -= 2 * hfdem::pi;
+      sectors += alpha * r[v] * r[v];
+      back = dir(hs[k] ^ 1);
+    }
+    area += (poly - sectors) / 2;
+  }
+  for (std::size_t q : net.domain_floaters(d)) area -= hfdem::pi * r[q] * r[q];
+  return std::max(area * net.thickness(), net.min_volume());
+}
+}  // namespace
+
+TEST_CASE("domain volumes: one direction per side gives the bits of the two-evaluation formula; a listed "
+          "update (few or most domains) gives the full update's bits and leaves the others") {
+  auto p = flow_fixture::hex_patch(12, 10, 1e-3, 0.03, 5);
+  auto full = make(p), few = make(p), most = make(p);
+  edge_directions<double> dirs;
+  dirs.reset(full.edges(), std::span<const v2>(p.x));
+  hfdem::rng g(21);
+  std::vector<v2> x = p.x;
+  for (std::size_t i = 0; i < x.size(); ++i)   // series path for most edges, atan2 for some
+    x[i] += (i % 6 ? 1e-5 : 4e-4) * v2(hfdem::uniform(g, -1, 1), hfdem::uniform(g, -1, 1));
+  full.update_volumes(x, p.r);
+  const std::size_t nd = full.num_domains();
+  REQUIRE(nd > 50);
+  std::size_t same_old = 0;
+  for (std::size_t d = 0; d < nd; ++d) same_old += same_bits(full.volume(d), two_theta_volume(full, dirs, d, x, p.r));
+  CHECK(same_old == nd);
+  std::vector<std::size_t> list_few, list_most;   // a third of the domains; all but every fifth
+  for (std::size_t d = 0; d < nd; ++d) {
+    if (d % 3 == 0) list_few.push_back(d);
+    if (d % 5 != 0) list_most.push_back(d);
+  }
+  REQUIRE(2 * list_few.size() < nd);
+  REQUIRE(2 * list_most.size() >= nd);
+  const std::vector<double> v_few0(few.volumes().begin(), few.volumes().end());
+  const std::vector<double> v_most0(most.volumes().begin(), most.volumes().end());
+  few.update_volumes(std::span<const std::size_t>(list_few), std::span<const v2>(x), std::span<const double>(p.r));
+  most.update_volumes(std::span<const std::size_t>(list_most), std::span<const v2>(x), std::span<const double>(p.r));
+  std::size_t ok_few = 0, ok_most = 0;
+  for (std::size_t d = 0; d < nd; ++d) {
+    ok_few += same_bits(few.volume(d), d % 3 == 0 ? full.volume(d) : v_few0[d]);
+    ok_most += same_bits(most.volume(d), d % 5 != 0 ? full.volume(d) : v_most0[d]);
+  }
+  CHECK(ok_few == nd);
+  CHECK(ok_most == nd);
+  // the list is checked against the positions as the full update is
+  CHECK_THROWS_AS(few.update_volumes(std::span<const std::size_t>(list_few), std::span<const v2>(x).first(3),
+                                     std::span<const double>(p.r)),
+                  hfdem::invalid_parameter);
+}

@@ -290,9 +290,7 @@ class coupled_flow {
   /// The same for the listed domains only (the others keep their last volumes).
   void update_volumes(std::span<const std::size_t> domains) {
     check_particles();
-    const auto x = positions();
-    const auto r = radii();
-    for (std::size_t d : domains) net_.update_volume(d, x, r);
+    net_.update_volumes(domains, positions(), radii());
   }
 
   // ---- stepping -------------------------------------------------------------------------

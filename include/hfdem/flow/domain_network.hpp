@@ -353,6 +353,22 @@ class domain_network {
     check_sizes(x.size(), r.size());
     volume_of(d, x, r, [&](std::size_t e) { return edge_theta(e, x); });
   }
+  /// The same for the listed domains only (the others keep their last volumes), the same bits
+  /// as update_volumes() gives them. An edge borders two faces, so updating domain by domain
+  /// evaluates most directions twice: when the list holds at least half of the domains, every
+  /// edge's direction is taken once first, as update_volumes() does (e.g. the undrained split
+  /// of flow/staggered_scheme.hpp after each mechanical sub-step, when most domains are wet).
+  void update_volumes(std::span<const std::size_t> domains, std::span<const vec2> x, std::span<const S> r) {
+    check_sizes(x.size(), r.size());
+    if (2 * domains.size() < num_domains_) {
+      for (std::size_t d : domains) volume_of(d, x, r, [&](std::size_t e) { return edge_theta(e, x); });
+      return;
+    }
+    theta_.resize(edges_.size());
+    for (std::size_t e = 0; e < edges_.size(); ++e) theta_[e] = edge_theta(e, x);
+    const auto cached = [&](std::size_t e) { return theta_[e]; };
+    for (std::size_t d : domains) volume_of(d, x, r, cached);
+  }
 
   /// \brief Where a new edge (i, j) would cut an interior face as a chord (file comment), from
   /// the current centres x; nullopt when it does not: an existing edge, a disc without edges
@@ -579,19 +595,23 @@ class domain_network {
     const auto hs = face_halfedges(f);
     const std::size_t n = c.size();
     const vec2 o = x[c[0]];
-    const auto dir = [&](std::size_t h) { return (h & 1) ? theta(h >> 1) + S(pi) : theta(h >> 1); };
+    // one theta per side: half-edge h's direction and its reverse's come from the same theta_e
+    // (the last side's is needed first, at vertex 0, and reused at k = n - 1)
+    const S t_last = theta(hs[n - 1] >> 1);
     S poly = 0, sectors = 0;
-    S back = dir(hs[n - 1] ^ 1);   // v->u at vertex 0: the reverse of the last half-edge
+    S back = (hs[n - 1] & 1) ? t_last : t_last + S(pi);   // v->u at vertex 0: the reverse of the last half-edge
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t v = c[k], w = c[k + 1 == n ? 0 : k + 1];
       poly += detail::cross2<S>(x[v] - o, x[w] - o);
-      const S fwd = dir(hs[k]);
+      const S t = k + 1 == n ? t_last : theta(hs[k] >> 1);
+      const bool odd = hs[k] & 1;
+      const S fwd = odd ? t + S(pi) : t;
       S alpha = back - fwd;                              // ccw from v->w to v->u
       if (alpha <= S(0)) alpha += S(2 * pi);
       if (alpha <= S(0)) alpha += S(2 * pi);
       if (alpha > S(2 * pi)) alpha -= S(2 * pi);
       sectors += alpha * r[v] * r[v];                    // MODEL.md §8.2
-      back = dir(hs[k] ^ 1);
+      back = odd ? t : t + S(pi);
     }
     return (poly - sectors) / S(2);
   }
