@@ -143,8 +143,8 @@ double two_theta_volume(const net_t& net, const edge_directions<double>& dirs, s
 }
 }  // namespace
 
-TEST_CASE("domain volumes: one direction per side gives the bits of the two-evaluation formula; a listed "
-          "update (few or most domains) gives the full update's bits and leaves the others") {
+TEST_CASE("domain volumes: one direction per side gives the bits of the two-evaluation formula, and a listed "
+          "update (few or most domains) the full update's bits for the listed ones, the others kept") {
   auto p = flow_fixture::hex_patch(12, 10, 1e-3, 0.03, 5);
   auto full = make(p), few = make(p), most = make(p);
   edge_directions<double> dirs;
