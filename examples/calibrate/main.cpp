@@ -52,6 +52,9 @@
 // of an uninterrupted run. --stop-after-cycles N ends the process at once (exit status 5, as
 // if killed) after loading cycle N of a test: the deterministic interruption of tests/restart.
 // Exit status, validation, the lock of DIR and --overwrite: docs/failure.md.
+// --divergence-force-ratio, --divergence-bond-breakage, --divergence-wall-stress: the limits
+// of the laboratory tests' divergence guards (lab/guards.hpp; defaults 10, 0.2, 3, which no
+// normal test reaches); a test that passes one stops the run, exit status 3, naming the guard.
 // --contact flat_joint: the discs are bonded by flat joints (contact/flat_joint.hpp,
 // specimen::flat_joint_model, docs/flat_joint.md) with --fj-nr elements each; the material's
 // bond columns are read as the joint's (pb_emod -> fj_emod, pb_ten -> fj_ten, pb_coh -> fj_coh,
@@ -187,7 +190,10 @@ void validate_suite(const experiment::calibration_params& p) {
   with_flags({{"tests (number selected)", "--tests"}, {"seeds (count)", "--seeds"}, {"size_factor", "--size-factor"},
               {"r_min", "--rmin"}, {"biaxial_rate", "--biaxial-rate"}, {"biaxial_cycles_to_peak", "--biaxial-cycles-to-peak"},
               {"brazilian_loading_angle", "--brazilian-loading-angle"},
-              {"brazilian_platen_friction", "--brazilian-platen-friction"}, {"threads", "--threads"}},
+              {"brazilian_platen_friction", "--brazilian-platen-friction"}, {"threads", "--threads"},
+              {"divergence.force_ratio_limit", "--divergence-force-ratio"},
+              {"divergence.bond_break_fraction", "--divergence-bond-breakage"},
+              {"divergence.wall_stress_factor", "--divergence-wall-stress"}},
              [&] { p.validate(); });
 }
 
@@ -238,6 +244,9 @@ int main(int argc, char** argv) {
   unsigned search_seeds = 2;
   double time_budget = 3300;
   std::string every, restart;
+  const lab::guard_limits guard_defaults{};
+  double guard_force_ratio = guard_defaults.force_ratio_limit, guard_bond_breakage = guard_defaults.bond_break_fraction;
+  double guard_wall_stress = guard_defaults.wall_stress_factor;
   std::uint64_t stop_after = 0;
   app.add_option("--material", material, "lean_shale, rich_shale, sandstone1, sandstone2 or mortar");
   app.add_option("--tests", tests, "comma-separated subset of tension,ucs,biaxial,brazilian");
@@ -295,6 +304,12 @@ int main(int argc, char** argv) {
   app.add_option("--stop-after-cycles", stop_after,
                  "exit at once (status 5, as if killed) after loading cycle N of a test (restart tests)")
       ->transform(example_cli::whole());
+  app.add_option("--divergence-force-ratio", guard_force_ratio,
+                 "divergence guard of every test: network force ratio at a sample, at most (default 10; docs/failure.md)");
+  app.add_option("--divergence-bond-breakage", guard_bond_breakage,
+                 "divergence guard: bonds broken between two samples / intact, at most, (0, 1] (default 0.2)");
+  app.add_option("--divergence-wall-stress", guard_wall_stress,
+                 "divergence guard of the biaxial tests: |lateral wall stress - sigma_3| / sigma_3, at most (default 3)");
   app.add_flag("--overwrite", overwrite, "clear a non-empty --out of an earlier run first (docs/failure.md)");
   if (const int rc = example_exit::parse(app, argc, argv); rc != example_exit::go_on) return rc;
   (void)fit_flag;
@@ -362,6 +377,11 @@ int main(int argc, char** argv) {
     p.brazilian_loading_angle = loading_angle;
     require_non_negative("--brazilian-platen-friction", platen_friction);
     p.brazilian_platen_friction = platen_friction;
+    for (auto* st : {&p.ucs_stop, &p.biaxial_stop, &p.tension_stop, &p.brazilian_stop}) {
+      st->divergence.force_ratio_limit = guard_force_ratio;
+      st->divergence.bond_break_fraction = guard_bond_breakage;
+      st->divergence.wall_stress_factor = guard_wall_stress;
+    }
     if (plane_strain) p.fit.convention = analysis::plane_convention::plane_strain;
     p.fit.end_before_first_crack = crack_free;
 

@@ -99,6 +99,9 @@ BAD = {
         (["--contact", "nosuch"], "--contact"),
         (["--contact", "flat_joint", "--fj-nr", "9"], "--fj-nr"),
         (["--fit", "--brazilian-weight", "-1"], "--brazilian-weight"),
+        (["--divergence-force-ratio", "0"], "--divergence-force-ratio"),
+        (["--divergence-bond-breakage", "2"], "--divergence-bond-breakage"),
+        (["--divergence-wall-stress", "inf"], "--divergence-wall-stress"),
     ],
     "calibrate_permeability": [
         (["--seed", "-1"], "--seed"),

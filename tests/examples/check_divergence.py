@@ -6,7 +6,8 @@
 
 runs EXE ARGS --out DIR/out and checks that it exits 3, that stderr names every TEXT (the guard,
 "flow step"), that summary.json was not written (the folder is visibly unfinished) and that
-pressure_time.csv holds the record of the step that tripped the guard. Exit 0 when all holds.
+pressure_time.csv holds the record of the step that tripped the guard (not with --no-record: a
+laboratory test of calibrate, lab/guards.hpp, has no per-step record). Exit 0 when all holds.
 """
 import csv
 import os
@@ -42,7 +43,7 @@ def main():
             rows = sum(1 for _ in csv.DictReader(f))
     except OSError:
         pass
-    if not m or rows != int(m.group(1)):
+    if "--no-record" not in opts and (not m or rows != int(m.group(1))):
         failures.append("pressure_time.csv has %d records, the guard named step %s" % (rows, m.group(1) if m else "?"))
     print("stderr: " + " ".join(err.split())[-400:])
     for f in failures:

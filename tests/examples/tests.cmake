@@ -44,3 +44,17 @@ if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
   set_tests_properties("examples: hydraulic_fracture drained-split probe stops at a divergence guard (exit 3, guard and step named)"
                        PROPERTIES TIMEOUT 300)
 endif()
+# Divergence guards of the laboratory tests (lab/guards.hpp): a calibrate UCS whose force-ratio
+# limit is below what its loading reaches stops with exit 3 naming the guard, the test and the
+# limit's flag (check_divergence.py --no-record, a few seconds).
+if(HFDEM_PYTHON AND HFDEM_BUILD_EXAMPLES)
+  add_test(NAME "examples: calibrate stops at a laboratory divergence guard (exit 3, guard and test named)"
+           COMMAND ${HFDEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_divergence.py --no-record
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/divergence_calibrate
+                   --want "divergence guard 'force ratio'" --want "UCS test at loading cycle"
+                   --want "divergence.force_ratio_limit 0.001"
+                   -- $<TARGET_FILE:calibrate> --quiet --tests ucs --seeds 1 --size-factor 0.25 --threads 1
+                   --divergence-force-ratio 0.001)
+  set_tests_properties("examples: calibrate stops at a laboratory divergence guard (exit 3, guard and test named)"
+                       PROPERTIES TIMEOUT 300)
+endif()

@@ -18,6 +18,7 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       -DHFDEM_SRC=${PROJECT_SOURCE_DIR}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sanitize
       "-DFOLDERS=core;contact;search;integrate;boundary;analysis;io"
+      "-DUNITY_FOLDERS=contact;search;integrate;boundary;analysis;io"
       -DFUZZ_MUTATIONS=300
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -27,9 +28,28 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       -DHFDEM_SRC=${PROJECT_SOURCE_DIR}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sanitize_flow
       "-DFOLDERS=specimen;flow"
-      -DUNITY_FOLDERS=flow
+      "-DUNITY_FOLDERS=specimen;flow"
       "-DARGS_flow=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: flow and specimen unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
+    PROPERTIES TIMEOUT 3000)
+endif()
+# The lab, model, optimize and scenarios tests (issue 23 item 6), each folder compiled as one
+# source, in a scratch build of their own (a third ctest, side by side with the two above under
+# ctest -j2), without their heaviest cases (docs/failure.md "Sanitizer ctest"): lab without the
+# multi-seed lap-shear fits, the 3-seed Brazilian reproducibility and the margins of a small
+# calibration run (its recorded values are of the Release build); scenarios without the
+# whole-experiment studies (ARGS_scenarios). Every source of the four folders is compiled.
+if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
+  add_test(NAME "sanitize: lab, model, optimize and scenarios unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
+    COMMAND ${CMAKE_COMMAND}
+      -DHFDEM_SRC=${PROJECT_SOURCE_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sanitize_lab
+      "-DFOLDERS=lab;model;optimize;scenarios"
+      "-DUNITY_FOLDERS=lab;model;scenarios"
+      "-DARGS_lab=--test-case-exclude=lap shear: the fitted*,rigs: Brazilian disc with platen friction*,lab guards: a small calibration run*"
+      "-DARGS_scenarios=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*,*halving the platen rate*,*a real tiny fit*"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
+  set_tests_properties("sanitize: lab, model, optimize and scenarios unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
     PROPERTIES TIMEOUT 3000)
 endif()

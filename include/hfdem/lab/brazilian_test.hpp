@@ -83,6 +83,9 @@ struct brazilian_result {
   std::size_t cracks_before = 0;
   specimen::stage_report preparation{};
   std::uint64_t steps = 0;
+  /// Maxima of the divergence guards' quantities over the loading (guards.hpp), since its start
+  /// or, for a resumed test, its resume (not checkpointed).
+  guard_margins divergence{};
 };
 
 /// A test's outcome in checkpoint sections `name.*` (and back).
@@ -216,7 +219,7 @@ brazilian_result run_brazilian(simulation<M>& sim, const specimen::rectangle_ves
     w.put("test.values", std::vector<double>{gap0});
     w.put("test.counts", std::vector<std::uint64_t>{kk, t0, s0});
   };
-  const std::uint64_t k = run_loading(sim, p, out, out.diameter, [&](double vel) {
+  const std::uint64_t k = run_loading(sim, p, "Brazilian", out, out.diameter, [&](double vel) {
     sim.walls[v.wall[R::top]].velocity = vec_t(0, -vel);
     sim.walls[v.wall[R::bottom]].velocity = vec_t(0, vel);
   }, sample, k0, [&](std::uint64_t kc) {

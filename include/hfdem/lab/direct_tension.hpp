@@ -55,6 +55,9 @@ struct direct_tension_result {
   std::size_t cracks_before = 0;
   specimen::stage_report preparation{};
   std::uint64_t steps = 0;
+  /// Maxima of the divergence guards' quantities over the loading (guards.hpp), since its start
+  /// or, for a resumed test, its resume (not checkpointed).
+  guard_margins divergence{};
 };
 
 /// A test's outcome in checkpoint sections `name.*` (and back).
@@ -167,7 +170,7 @@ direct_tension_result run_direct_tension(simulation<M>& sim, const specimen::rec
     w.put("test.values", std::vector<double>{sep0});
     w.put("test.counts", std::vector<std::uint64_t>{kk, t0, s0});
   };
-  const std::uint64_t k = run_loading(sim, p, out, out.gauge_length, [&](double vel) {
+  const std::uint64_t k = run_loading(sim, p, "direct tension", out, out.gauge_length, [&](double vel) {
     for (auto i : top) sim.particles.velocity[i] = vec_t(0, vel);
     for (auto i : bottom) sim.particles.velocity[i] = vec_t(0, -vel);
   }, sample, k0, [&](std::uint64_t kc) {

@@ -14,6 +14,7 @@
 #pragma once
 #include <hfdem/core/error.hpp>
 #include <hfdem/io/binary_archive.hpp>
+#include <hfdem/lab/guards.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -69,6 +70,8 @@ struct stop_params {
   double max_strain = 0.05;            ///< strain cap [-], > 0
   std::uint64_t max_steps = 400000;    ///< cycle cap of the loading stage [-], >= 1
   std::uint64_t record_interval = 10;  ///< cycles between samples [-], >= 1
+  /// Divergence guards checked at every sample (guards.hpp); defaults no normal test reaches.
+  guard_limits divergence{};
 
   void validate() const {
     require_open("post_peak_fraction", post_peak_fraction, 0, 1);
@@ -77,6 +80,7 @@ struct stop_params {
     require_positive("max_strain", max_strain);
     if (max_steps < 1) throw_invalid("max_steps", double(max_steps), "[1, inf)");
     if (record_interval < 1) throw_invalid("record_interval", double(record_interval), "[1, inf)");
+    divergence.validate();
   }
 };
 

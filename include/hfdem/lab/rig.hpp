@@ -8,6 +8,7 @@
 #pragma once
 #include <hfdem/boundary/servo.hpp>
 #include <hfdem/core/error.hpp>
+#include <hfdem/lab/guards.hpp>
 #include <hfdem/lab/history.hpp>
 #include <hfdem/model/simulation.hpp>
 #include <hfdem/specimen/genesis.hpp>
@@ -76,9 +77,13 @@ specimen::stage_report relax(simulation<M>& sim, const specimen::rectangle_vesse
 /// `out.history`, and the loop stops after the post-peak drop, at the strain cap or at
 /// max_steps (out.reason). Returns the cycles run. The loop starts at cycle `k` (a resumed
 /// test) and calls at_sample(k) after each recorded sample that does not stop it (checkpoints).
+/// Every sample is checked by the divergence guards (guards.hpp, p.stop.divergence; `test`
+/// names the test in their message), their maxima kept in out.divergence.
 template <class M, class P, class Out, class Drive, class Sample, class AtSample>
-std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double length, Drive&& drive, Sample&& sample,
-                          std::uint64_t k, AtSample&& at_sample) {
+std::uint64_t run_loading(simulation<M>& sim, const P& p, const char* test, Out& out, double length, Drive&& drive,
+                          Sample&& sample, std::uint64_t k, AtSample&& at_sample) {
+  guard_watch watch;
+  watch.start(sim);
   while (k < p.stop.max_steps) {
     const double dt = double(sim.dt > 0 ? sim.dt : 1);
     drive(0.5 * length * p.loading.rate(k, sim.cracks.size() > out.cracks_before) / dt);  // each end moves half
@@ -86,6 +91,9 @@ std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double lengt
     ++k;
     if (k % p.stop.record_interval != 0) continue;
     out.history.add(sample(k));
+    watch.at_sample(sim, p.stop.divergence, test, k, out.history.samples.back(), 0.0,
+                    [&] { return specimen::network_force_ratio(sim, p.equilibrium.floater_contacts); });
+    out.divergence = watch.margins;
     if (out.history.dropped(p.stop)) {
       out.reason = stop_reason::post_peak_drop;
       break;
@@ -99,8 +107,9 @@ std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double lengt
   return k;
 }
 template <class M, class P, class Out, class Drive, class Sample>
-std::uint64_t run_loading(simulation<M>& sim, const P& p, Out& out, double length, Drive&& drive, Sample&& sample) {
-  return run_loading(sim, p, out, length, drive, sample, 0, [](std::uint64_t) {});
+std::uint64_t run_loading(simulation<M>& sim, const P& p, const char* test, Out& out, double length, Drive&& drive,
+                          Sample&& sample) {
+  return run_loading(sim, p, test, out, length, drive, sample, 0, [](std::uint64_t) {});
 }
 
 }  // namespace hfdem::lab

@@ -13,6 +13,7 @@
 #pragma once
 #include <hfdem/core/crack_log.hpp>
 #include <hfdem/core/error.hpp>
+#include <hfdem/lab/guards.hpp>
 #include <hfdem/lab/history.hpp>
 #include <hfdem/lab/rig.hpp>
 #include <hfdem/model/simulation.hpp>
@@ -65,6 +66,9 @@ struct uniaxial_result {
   std::size_t cracks_before = 0; ///< bonds broken before loading (confinement, release) [-]
   specimen::stage_report preparation{};  ///< the confinement (biaxial) or release (UCS) stage
   std::uint64_t steps = 0;       ///< loading cycles
+  /// Maxima of the divergence guards' quantities over the loading (guards.hpp), since its start
+  /// or, for a resumed test, its resume (not checkpointed).
+  guard_margins divergence{};
 };
 
 /// A test's outcome in checkpoint sections `name.*` (and back).
@@ -233,6 +237,8 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
     w.put("test.values", std::vector<double>{h0, w0, gauge0, applied});
     w.put("test.counts", std::vector<std::uint64_t>{k, moving, t0, s0});
   };
+  guard_watch watch;  // divergence guards at every sample (guards.hpp)
+  watch.start(sim);
   while (k < stop.max_steps) {
     const bool cracked = sim.cracks.size() > out.cracks_before;
     const double rate = lp.rate(moving, cracked) * (cracked ? after_crack : 1.0);
@@ -262,6 +268,9 @@ uniaxial_result run_uniaxial(simulation<M>& sim, const specimen::rectangle_vesse
       }
     }
     out.history.add(sample(k));
+    watch.at_sample(sim, stop.divergence, ucs ? "UCS" : "biaxial", k, out.history.samples.back(), p.confinement,
+                    [&] { return specimen::network_force_ratio(sim, p.equilibrium.floater_contacts); });
+    out.divergence = watch.margins;
     fix_factor(out.history.samples.back());
     if (out.history.dropped(stop)) {
       out.reason = stop_reason::post_peak_drop;
