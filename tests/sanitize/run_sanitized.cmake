@@ -26,10 +26,14 @@ endif()
 # here; the Release build keeps -Werror on all of them.
 set(flags "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g -Wno-error=maybe-uninitialized -Wno-error=array-bounds -Wno-error=stringop-overflow")
 string(TIMESTAMP t0 "%s")
-run(${CMAKE_COMMAND} -S ${HFDEM_SRC} -B ${WORK} -DCMAKE_BUILD_TYPE=None
+# The two lists reach the scratch configure through a cache script (-C): passed as -D arguments
+# through run()'s ARGN they would be split at their semicolons, and only the first folder kept.
+file(WRITE ${WORK}.init.cmake
+     "set(HFDEM_SANITIZE_SKIP_SOURCES \"${SKIP_SOURCES}\" CACHE STRING \"\" FORCE)\n"
+     "set(HFDEM_SANITIZE_UNITY_FOLDERS \"${UNITY_FOLDERS}\" CACHE STRING \"\" FORCE)\n")
+run(${CMAKE_COMMAND} -C ${WORK}.init.cmake -S ${HFDEM_SRC} -B ${WORK} -DCMAKE_BUILD_TYPE=None
     "-DCMAKE_CXX_FLAGS=${flags}" -DHFDEM_BUILD_EXAMPLES=OFF -DHFDEM_BUILD_BENCH=OFF
-    -DHFDEM_INSIDE_SANITIZER_BUILD=ON "-DHFDEM_SANITIZE_SKIP_SOURCES=${SKIP_SOURCES}"
-    "-DHFDEM_SANITIZE_UNITY_FOLDERS=${UNITY_FOLDERS}")
+    -DHFDEM_INSIDE_SANITIZER_BUILD=ON)
 set(targets)
 foreach(f ${FOLDERS})
   list(APPEND targets test_${f})
