@@ -8,9 +8,9 @@
 # are compiled as one source (UNITY_FOLDERS, tests/CMakeLists.txt hfdem_unity_source) and run
 # without their four whole-experiment studies (ARGS_flow: 53 of the folder's 60 s in Release,
 # each an ensemble of full hydraulic-fracturing runs); the specimen tests (genesis, natural
-# fractures) run whole. Left out for CI time (docs/failure.md "Sanitizer ctest"): model,
-# optimize, lab and scenarios (the calibration suites, laboratory rigs and hydraulic-fracturing experiments). run_sanitized.cmake also takes
-# SKIP_SOURCES (test sources left out of the scratch build). HFDEM_SANITIZE_TESTS=OFF skips both.
+# fractures) run whole. Every folder of more than one source is compiled as one (UNITY_FOLDERS);
+# the lab, model, optimize and scenarios tests are a third ctest (below). run_sanitized.cmake also
+# takes SKIP_SOURCES (test sources left out of the scratch build). HFDEM_SANITIZE_TESTS=OFF skips all.
 option(HFDEM_SANITIZE_TESTS "Build and run the unit tests under ASan+UBSan as a ctest" ON)
 if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
   add_test(NAME "sanitize: unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
