@@ -11,6 +11,9 @@
 # fractures) run whole. Every folder of more than one source is compiled as one (UNITY_FOLDERS);
 # the lab, model, optimize and scenarios tests are a third ctest (below). run_sanitized.cmake also
 # takes SKIP_SOURCES (test sources left out of the scratch build). HFDEM_SANITIZE_TESTS=OFF skips all.
+# COST: ctest -j orders the tests by cost, and a fresh clone has no cost record from an earlier
+# run (Testing/Temporary/CTestCostData.txt), so without it these, the longest tests, would start
+# in declaration order, after the examples' and restart tests, and finish last alone.
 option(HFDEM_SANITIZE_TESTS "Build and run the unit tests under ASan+UBSan as a ctest" ON)
 if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
   add_test(NAME "sanitize: unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -22,7 +25,7 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       -DFUZZ_MUTATIONS=300
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
-    PROPERTIES TIMEOUT 3000)
+    PROPERTIES TIMEOUT 3000 COST 10000)
   add_test(NAME "sanitize: flow and specimen unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
     COMMAND ${CMAKE_COMMAND}
       -DHFDEM_SRC=${PROJECT_SOURCE_DIR}
@@ -32,7 +35,7 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       "-DARGS_flow=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: flow and specimen unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
-    PROPERTIES TIMEOUT 3000)
+    PROPERTIES TIMEOUT 3000 COST 10000)
 endif()
 # The lab, model, optimize and scenarios tests (issue 23 item 6), each folder compiled as one
 # source, in a scratch build of their own (a third ctest, side by side with the two above under
@@ -51,5 +54,5 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       "-DARGS_scenarios=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*,*halving the platen rate*,*a real tiny fit*"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: lab, model, optimize and scenarios unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
-    PROPERTIES TIMEOUT 3000)
+    PROPERTIES TIMEOUT 3000 COST 10000)
 endif()
