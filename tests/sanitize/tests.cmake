@@ -40,8 +40,9 @@ endif()
 # The lab, model, optimize and scenarios tests (issue 23 item 6), each folder compiled as one
 # source, in a scratch build of their own (a third ctest, side by side with the two above under
 # ctest -j2), without their heaviest cases (docs/failure.md "Sanitizer ctest"): lab without the
-# multi-seed lap-shear fits, the 3-seed Brazilian reproducibility and the margins of a small
-# calibration run (its recorded values are of the Release build); scenarios without the
+# multi-seed lap-shear fits, the lap-shear stiffness, the 3-seed Brazilian reproducibility, the
+# UCS regression record, the flat-joint packing and the margins of a small calibration run (its
+# recorded values are of the Release build; the rigs run in the cases kept); scenarios without the
 # whole-experiment studies (ARGS_scenarios). Every source of the four folders is compiled.
 if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
   add_test(NAME "sanitize: lab, model, optimize and scenarios unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -50,7 +51,7 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sanitize_lab
       "-DFOLDERS=lab;model;optimize;scenarios"
       "-DUNITY_FOLDERS=lab;model;scenarios"
-      "-DARGS_lab=--test-case-exclude=lap shear: the fitted*,rigs: Brazilian disc with platen friction*,lab guards: a small calibration run*"
+      "-DARGS_lab=--test-case-exclude=lap shear: the fitted*,lap shear: the elastic stiffness*,rigs: Brazilian disc with platen friction*,rigs: small mortar UCS*,flat-joint specimen*,lab guards: a small calibration run*"
       "-DARGS_scenarios=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*,*halving the platen rate*,*a real tiny fit*"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: lab, model, optimize and scenarios unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
