@@ -28,10 +28,11 @@ set(flags "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fram
 string(TIMESTAMP t0 "%s")
 # The two lists reach the scratch configure through a cache script (-C): passed as -D arguments
 # through run()'s ARGN they would be split at their semicolons, and only the first folder kept.
-file(WRITE ${WORK}.init.cmake
+file(MAKE_DIRECTORY ${WORK})
+file(WRITE ${WORK}/sanitize.init.cmake
      "set(HFDEM_SANITIZE_SKIP_SOURCES \"${SKIP_SOURCES}\" CACHE STRING \"\" FORCE)\n"
      "set(HFDEM_SANITIZE_UNITY_FOLDERS \"${UNITY_FOLDERS}\" CACHE STRING \"\" FORCE)\n")
-run(${CMAKE_COMMAND} -C ${WORK}.init.cmake -S ${HFDEM_SRC} -B ${WORK} -DCMAKE_BUILD_TYPE=None
+run(${CMAKE_COMMAND} -C ${WORK}/sanitize.init.cmake -S ${HFDEM_SRC} -B ${WORK} -DCMAKE_BUILD_TYPE=None
     "-DCMAKE_CXX_FLAGS=${flags}" -DHFDEM_BUILD_EXAMPLES=OFF -DHFDEM_BUILD_BENCH=OFF
     -DHFDEM_INSIDE_SANITIZER_BUILD=ON)
 set(targets)
