@@ -19,6 +19,33 @@ namespace fl = hfdem::flow;
 using hfdem::vec;
 using hfdem::dim2;
 
+namespace {
+// The 4 cm mortar specimen both permeameter cases use (the coarse R3 resolution of a 10 cm
+// sample, r_min 0.75 mm, seed 3) at 1 MPa; the fracture line lies slightly off the mid-line.
+struct fracture_rig {
+  std::unique_ptr<hfdem::simulation<hfdem::specimen::genesis_model>> sim =
+      std::make_unique<hfdem::simulation<hfdem::specimen::genesis_model>>();
+  const hfdem::specimen::material* mat = &hfdem::specimen::material_by_name("mortar");
+  hfdem::specimen::vessel_box box{};
+  double y_fracture = 0;
+
+  fracture_rig() {
+    const hfdem::specimen::genesis_params g{.width = 0.04, .height = 0.04, .r_min = 0.75e-3, .seed = 3};
+    hfdem::specimen::genesis_report rep;
+    const auto v = hfdem::specimen::generate(*sim, *mat, g, rep);
+    hfdem::specimen::install_confinement(*sim, v, 1e6, 1e6, g);
+    box = hfdem::specimen::box_of(*sim, v);
+    y_fracture = 0.5 * (box.y0 + box.y1) + 0.137e-3;
+  }
+  // the horizontal fracture across the whole specimen, a joint on every contact it crosses
+  auto install_fracture() {
+    return hfdem::specimen::install_joint_segment(*sim, vec<dim2, double>(box.x0 - 1e-3, y_fracture),
+                                                  vec<dim2, double>(box.x1 + 1e-3, y_fracture),
+                                                  hfdem::specimen::notch_joint_params(*mat), 1e-9);
+  }
+};
+}  // namespace
+
 TEST_CASE("fracture permeability: w_h = sqrt(12 k) and the pipe aperture scales by the chain's cube root") {
   CHECK(fl::hydraulic_aperture(200 * lab::millidarcy) == doctest::Approx(std::sqrt(12 * 200 * 9.869233e-16)).epsilon(1e-15));
   CHECK(fl::hydraulic_aperture(200 * lab::millidarcy) == doctest::Approx(1.5390e-6).epsilon(1e-4));
@@ -50,19 +77,11 @@ TEST_CASE("fracture permeability: per_joint_set gives a fracture's pipes w_f (+ 
 }
 
 TEST_CASE("fracture permeability: the permeameter on a specimen with one fracture along the flow measures the set k_f within 10 %") {
-  // A 4 cm mortar specimen (the coarse R3 resolution of a 10 cm sample, r_min 0.75 mm) at 1 MPa,
-  // a horizontal fracture across it slightly off the mid-line, SPEC R5's three permeabilities.
-  auto sim = std::make_unique<hfdem::simulation<hfdem::specimen::genesis_model>>();
-  const auto& mat = hfdem::specimen::material_by_name("mortar");
-  const hfdem::specimen::genesis_params g{.width = 0.04, .height = 0.04, .r_min = 0.75e-3, .seed = 3};
-  hfdem::specimen::genesis_report rep;
-  const auto v = hfdem::specimen::generate(*sim, mat, g, rep);
-  hfdem::specimen::install_confinement(*sim, v, 1e6, 1e6, g);
-  const auto box = hfdem::specimen::box_of(*sim, v);
-  const double ym = 0.5 * (box.y0 + box.y1) + 0.137e-3;
-  const auto jr = hfdem::specimen::install_joint_segment(*sim, vec<dim2, double>(box.x0 - 1e-3, ym),
-                                                         vec<dim2, double>(box.x1 + 1e-3, ym),
-                                                         hfdem::specimen::notch_joint_params(mat), 1e-9);
+  // The rig's specimen with its fracture along the flow, SPEC R5's three permeabilities.
+  fracture_rig rig;
+  auto& sim = rig.sim;
+  const auto& box = rig.box;
+  const auto jr = rig.install_fracture();
   REQUIRE(jr.contacts > 10);
   const double chain = fl::joint_chain_length(*sim, jr.set);
   const double mean_r = lab::mean_radius(*sim);
@@ -89,20 +108,13 @@ TEST_CASE("fracture permeability: a fracture on the matrix rule (permeability_md
   // for the set (w_f = 0 in per_joint_set), so its pipes keep the base law. The permeameter
   // measures the same specimen before the fracture is installed and with it along the flow.
   using law = fl::per_joint_set<fl::constant_aperture>;
-  auto sim = std::make_unique<hfdem::simulation<hfdem::specimen::genesis_model>>();
-  const auto& mat = hfdem::specimen::material_by_name("mortar");
-  const hfdem::specimen::genesis_params g{.width = 0.04, .height = 0.04, .r_min = 0.75e-3, .seed = 3};
-  hfdem::specimen::genesis_report rep;
-  const auto v = hfdem::specimen::generate(*sim, mat, g, rep);
-  hfdem::specimen::install_confinement(*sim, v, 1e6, 1e6, g);
-  const auto box = hfdem::specimen::box_of(*sim, v);
+  fracture_rig rig;
+  auto& sim = rig.sim;
+  const auto& box = rig.box;
   const double w0 = 0.57e-6;  // a matrix residual aperture (0.02 md, MODEL.md §8.9 estimate)
   law::params lp{.base = {.aperture = w0}};
   const auto before = lab::measure_permeability<law>(*sim, box.x0, box.x1, box.y0, box.y1, lp);
-  const double ym = 0.5 * (box.y0 + box.y1) + 0.137e-3;
-  const auto jr = hfdem::specimen::install_joint_segment(*sim, vec<dim2, double>(box.x0 - 1e-3, ym),
-                                                         vec<dim2, double>(box.x1 + 1e-3, ym),
-                                                         hfdem::specimen::notch_joint_params(mat), 1e-9);
+  const auto jr = rig.install_fracture();
   REQUIRE(jr.contacts > 10);
   lp.fracture_aperture.assign(sim->joint_sets.size(), 0.0);  // the matrix rule: no w_f for any set
   const auto with = lab::measure_permeability<law>(*sim, box.x0, box.x1, box.y0, box.y1, lp);
