@@ -13,7 +13,10 @@
 # takes SKIP_SOURCES (test sources left out of the scratch build). HFDEM_SANITIZE_TESTS=OFF skips all.
 # COST: ctest -j orders the tests by cost, and a fresh clone has no cost record from an earlier
 # run (Testing/Temporary/CTestCostData.txt), so without it these, the longest tests, would start
-# in declaration order, after the examples' and restart tests, and finish last alone.
+# in declaration order, after the examples' and restart tests, and finish last alone. The costs
+# rank the three by their measured length (lab/model/optimize/scenarios about 720 s, flow and
+# specimen about 390 s, the small folders about 345 s, fresh-clone CI at load 2), so ctest -j2
+# starts the two longest together and the third when the shorter of them ends.
 option(HFDEM_SANITIZE_TESTS "Build and run the unit tests under ASan+UBSan as a ctest" ON)
 if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
   add_test(NAME "sanitize: unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -35,7 +38,7 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       "-DARGS_flow=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: flow and specimen unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
-    PROPERTIES TIMEOUT 3000 COST 10000)
+    PROPERTIES TIMEOUT 3000 COST 20000)
 endif()
 # The lab, model, optimize and scenarios tests (issue 23 item 6), each folder compiled as one
 # source, in a scratch build of their own (a third ctest, side by side with the two above under
@@ -55,5 +58,5 @@ if(HFDEM_SANITIZE_TESTS AND NOT HFDEM_INSIDE_SANITIZER_BUILD)
       "-DARGS_scenarios=--test-case-exclude=unstressed*,Kirsch*,*follows sigma_H within*,*doubling the mechanical sub-steps*,*halving the platen rate*,*a real tiny fit*"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized.cmake)
   set_tests_properties("sanitize: lab, model, optimize and scenarios unit tests under AddressSanitizer and UndefinedBehaviorSanitizer"
-    PROPERTIES TIMEOUT 3000 COST 10000)
+    PROPERTIES TIMEOUT 3000 COST 30000)
 endif()
